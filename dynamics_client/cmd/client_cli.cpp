@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
@@ -17,34 +18,49 @@ namespace {
 void PrintSummary(const RunSetup& setup, const RunSummary& s, const RenderConnection& connection,
                   const std::string& out_dir) {
   std::printf("Bathyray run: %s\n", s.scenario_name.c_str());
-  std::printf("  vehicle   %s (%d thrusters)\n", s.vehicle_name.c_str(),
-              setup.vehicle.thrusters_size());
   std::printf("  scene     %s (id %.12s)\n", setup.scene.name().c_str(), s.scene_id.c_str());
   std::printf("  render    %s\n", connection.description().c_str());
-  std::printf("  flown     %.2f s in %llu steps of %g s (wall %.2f s, %.1fx real time)\n",
-              s.duration_s, static_cast<unsigned long long>(s.steps), s.step_s, s.wall_time_s,
-              s.wall_time_s > 0.0 ? s.duration_s / s.wall_time_s : 0.0);
-  std::printf("  start     N %.2f  E %.2f  D %.2f m\n", s.start_ned_m.x(), s.start_ned_m.y(),
-              s.start_ned_m.z());
-  std::printf("  end       N %.2f  E %.2f  D %.2f m  (%.1f m travelled, max speed %.2f m/s)\n",
-              s.end_ned_m.x(), s.end_ned_m.y(), s.end_ned_m.z(), s.distance_m, s.max_speed_mps);
-  for (const SensorSummary& sensor : s.sensors) {
-    std::printf("  %-9s %s: %llu frames, %llu %s", sensor.name.c_str(), sensor.kind.c_str(),
-                static_cast<unsigned long long>(sensor.frames),
-                static_cast<unsigned long long>(sensor.returns),
-                sensor.kind == "side_scan" ? "pings" : "returns");
-    if (sensor.returns > 0 && sensor.kind != "side_scan") {
-      std::printf(", range %.2f .. %.2f m (mean %.2f)", sensor.min_range_m, sensor.max_range_m,
-                  sensor.mean_range_m);
+  std::printf("  flown     %.2f s in %llu steps of %g s, %s (wall %.2f s, %.1fx real time)\n",
+              s.duration_s, static_cast<unsigned long long>(s.steps), s.step_s, s.pacing.c_str(),
+              s.wall_time_s, s.wall_time_s > 0.0 ? s.duration_s / s.wall_time_s : 0.0);
+  for (size_t i = 0; i < s.vehicles.size(); ++i) {
+    const VehicleSummary& v = s.vehicles[i];
+    std::printf("  vehicle   %s (%s, %d thrusters, %d fins)\n", v.name.c_str(),
+                v.vehicle_name.c_str(), setup.vehicles[i].vehicle.thrusters_size(),
+                setup.vehicles[i].vehicle.fins_size());
+    std::printf("    start   N %.2f  E %.2f  D %.2f m\n", v.start_ned_m.x(), v.start_ned_m.y(),
+                v.start_ned_m.z());
+    std::printf("    end     N %.2f  E %.2f  D %.2f m  (%.1f m travelled, max speed %.2f m/s)\n",
+                v.end_ned_m.x(), v.end_ned_m.y(), v.end_ned_m.z(), v.distance_m,
+                v.max_speed_mps);
+    for (const SensorSummary& sensor : v.sensors) {
+      std::printf("    %-9s %s: %llu frames, %llu %s", sensor.name.c_str(), sensor.kind.c_str(),
+                  static_cast<unsigned long long>(sensor.frames),
+                  static_cast<unsigned long long>(sensor.returns),
+                  sensor.kind == "side_scan" ? "pings" : "returns");
+      if (sensor.returns > 0 && sensor.max_range_m > 0.0) {
+        std::printf(", range %.2f .. %.2f m (mean %.2f)", sensor.min_range_m, sensor.max_range_m,
+                    sensor.mean_range_m);
+      }
+      if (sensor.failed > 0) std::printf(", %llu failed", static_cast<unsigned long long>(sensor.failed));
+      if (sensor.late > 0) std::printf(", %llu late", static_cast<unsigned long long>(sensor.late));
+      std::printf("\n");
     }
-    std::printf("\n");
   }
-  std::printf("  frames    %llu requested, %llu ok, %llu failed\n",
+  for (const FaultRecord& f : s.faults) {
+    std::printf("  fault     t=%.2f s %s %s: %s\n", f.t_s, f.vehicle.c_str(),
+                f.started ? "start" : "end", f.description.c_str());
+  }
+  std::printf("  frames    %llu requested, %llu ok, %llu failed, %llu late\n",
               static_cast<unsigned long long>(s.frames_requested),
               static_cast<unsigned long long>(s.frames_ok),
-              static_cast<unsigned long long>(s.frames_failed));
+              static_cast<unsigned long long>(s.frames_failed),
+              static_cast<unsigned long long>(s.frames_late));
+  if (s.stream_reconnects > 0) {
+    std::printf("  stream    reopened %llu times\n", static_cast<unsigned long long>(s.stream_reconnects));
+  }
   if (!s.first_error.empty()) std::printf("  error     %s\n", s.first_error.c_str());
-  std::printf("  output    %s/{trajectory.csv,summary.json,sensors/}\n", out_dir.c_str());
+  std::printf("  output    %s/{run.json,summary.json,trajectory.csv,sensors/}\n", out_dir.c_str());
 }
 
 }  // namespace
@@ -55,13 +71,19 @@ int DynamicsClientMain(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::string server;
-  std::string scenario_path, vehicle_path, thrust, scene_path, out_dir;
+  std::string scenario_path, vehicle_path, thrust, fins, scene_path, out_dir, pacing;
   double duration_s = 0.0;
+  double speedup = 0.0;
   CLI::App* run = app.add_subcommand("run", "fly a scenario, or an open-loop thruster command");
   run->add_option("--scenario", scenario_path, "scenario file (YAML/JSON)")->check(CLI::ExistingFile);
   run->add_option("--vehicle", vehicle_path, "vehicle file, for an open-loop run")->check(CLI::ExistingFile);
   run->add_option("--duration", duration_s, "open-loop run length, seconds");
   run->add_option("--thrust", thrust, "open-loop thruster speeds NAME=RPM[,NAME=RPM...]");
+  run->add_option("--fin", fins, "open-loop fin angles NAME=DEG[,NAME=DEG...] (REMUS: rudder, stern)");
+  run->add_option("--pacing", pacing, "offline (as fast as possible) or real-time; overrides the scenario")
+      ->check(CLI::IsMember({"offline", "real-time"}));
+  run->add_option("--speedup", speedup, "with --pacing real-time: N x real time")
+      ->check(CLI::PositiveNumber);
   run->add_option("--scene", scene_path, "scene or terrain file for an open-loop run "
                                          "(default: terrains/sample_bay.asc)")
       ->check(CLI::ExistingFile);
@@ -93,21 +115,38 @@ int DynamicsClientMain(int argc, char** argv) {
     if (*run) {
       RunSetup setup;
       if (!scenario_path.empty()) {
-        if (!vehicle_path.empty() || !thrust.empty() || duration_s != 0.0) {
-          throw std::invalid_argument("run: give either --scenario or --vehicle/--duration/--thrust");
+        if (!vehicle_path.empty() || !thrust.empty() || !fins.empty() || duration_s != 0.0) {
+          throw std::invalid_argument(
+              "run: give either --scenario or --vehicle/--duration/--thrust/--fin");
         }
         setup = LoadScenarioRun(scenario_path);
       } else {
-        if (vehicle_path.empty() || thrust.empty() || duration_s <= 0.0) {
+        if (vehicle_path.empty() || (thrust.empty() && fins.empty()) || duration_s <= 0.0) {
           throw std::invalid_argument(
-              "run: needs --scenario FILE, or --vehicle FILE --duration SECONDS --thrust NAME=RPM");
+              "run: needs --scenario FILE, or --vehicle FILE --duration SECONDS with "
+              "--thrust NAME=RPM[,...] and/or --fin NAME=DEG[,...]");
         }
-        setup = MakeOpenLoopRun(vehicle_path, duration_s, ParseThrustList(thrust),
-                                scene_path.empty() ? DefaultScenePath() : scene_path);
+        setup = MakeOpenLoopRun(
+            vehicle_path, duration_s,
+            thrust.empty() ? std::map<std::string, double>{} : ParseThrustList(thrust),
+            scene_path.empty() ? DefaultScenePath() : scene_path,
+            fins.empty() ? std::map<std::string, double>{}
+                         : ParseNamedValues(fins, "--fin", "degrees"));
+      }
+      if (!pacing.empty()) {
+        setup.scenario.mutable_pacing()->set_mode(pacing == "real-time" ? v1::Pacing::REAL_TIME
+                                                                        : v1::Pacing::OFFLINE);
+      }
+      if (speedup > 0.0) {
+        if (setup.scenario.pacing().mode() != v1::Pacing::REAL_TIME) {
+          throw std::invalid_argument("run: --speedup needs real-time pacing (--pacing real-time)");
+        }
+        setup.scenario.mutable_pacing()->set_speedup(speedup);
       }
       auto connection = RenderConnection::Open(server);
       const RunSummary summary = RunMission(setup, *connection, out_dir);
       WriteSummaryJson(summary, (std::filesystem::path(out_dir) / "summary.json").string());
+      WriteRunJson(setup, summary, (std::filesystem::path(out_dir) / "run.json").string());
       PrintSummary(setup, summary, *connection, out_dir);
       return summary.frames_failed == 0 ? 0 : 1;
     }

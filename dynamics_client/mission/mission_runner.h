@@ -1,13 +1,19 @@
-// Flies a run: integrates the vehicle with RK4 at a fixed step, streams a frame
-// request to the render service whenever a sensor is due, and writes the trajectory,
-// the sensor logs and a summary into the output folder.
+// Flies a run: integrates every vehicle at a fixed RK4 step, sends a frame request to
+// the render service whenever a rendered sensor is due (over one robust stream, see
+// transport/frame_stream.h), writes each result as it arrives, paces simulated time
+// against the wall clock when asked, and writes the trajectories, the sensor logs,
+// run.json and summary.json into the output folder.
 //
-// Output (all under out_dir):
-//   trajectory.csv       t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,u_mps,v_mps,w_mps,
-//                        p_radps,q_radps,r_radps  (NED position, ZYX Euler, body velocities)
+// Output (under out_dir, or out_dir/vehicles/NAME/ per vehicle when there are several):
+//   trajectory.csv       kTrajectoryCsvHeader: t_s, NED position, ZYX Euler, body
+//                        velocities, then one column per actuator state
 //   sensors/NAME.*       per sensor kind, see output/sensor_log.h
-//   summary.json         what was flown and rendered
+// and once per run, under out_dir:
+//   run.json             the scenario echo, the seeds, and the summary
+//   summary.json         the summary alone (as before)
 // Frames are requested at t = k / rate_hz, on the first step at or after that time.
+// Neither JSON file holds wall-clock figures, so two runs of the same scenario and
+// seed write identical files.
 #pragma once
 
 #include <string>
@@ -21,18 +27,10 @@
 
 namespace bathyray {
 
-struct RunSummary {
-  std::string scenario_name;
-  std::string vehicle_name;
-  double duration_s = 0.0;
-  double step_s = 0.0;
-  uint64_t steps = 0;
-  uint64_t frames_requested = 0;
-  uint64_t frames_ok = 0;
-  uint64_t frames_failed = 0;
-  std::string scene_id;
-  std::string first_error;
-  double wall_time_s = 0.0;
+struct VehicleSummary {
+  std::string name;          // the run's name for the vehicle
+  std::string vehicle_name;  // VehicleSpec.name
+  std::string out_subdir;
   Eigen::Vector3d start_ned_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d end_ned_m = Eigen::Vector3d::Zero();
   double distance_m = 0.0;
@@ -40,17 +38,51 @@ struct RunSummary {
   std::vector<SensorSummary> sensors;
 };
 
-// summary.json: the summary without wall-clock figures, so that two runs of the same
-// scenario write identical files.
+// A fault of the schedule starting or ending.
+struct FaultRecord {
+  double t_s = 0.0;
+  std::string vehicle;
+  std::string description;
+  bool started = true;
+};
+
+struct RunSummary {
+  std::string scenario_name;
+  double duration_s = 0.0;
+  double step_s = 0.0;
+  uint64_t steps = 0;
+  std::string pacing;  // "offline" or "real_time xN"
+  uint64_t frames_requested = 0;
+  uint64_t frames_ok = 0;
+  uint64_t frames_failed = 0;
+  uint64_t frames_late = 0;
+  uint64_t stream_reconnects = 0;
+  std::string scene_id;
+  std::string first_error;
+  double wall_time_s = 0.0;  // not written to the JSON files
+  std::vector<VehicleSummary> vehicles;
+  std::vector<FaultRecord> faults;
+};
+
+// summary.json: the summary without wall-clock figures.
 void WriteSummaryJson(const RunSummary& summary, const std::string& path);
+// run.json: {"scenario": <the scenario as protobuf JSON>, "seeds": {...},
+// "summary": <as summary.json>}.
+void WriteRunJson(const RunSetup& setup, const RunSummary& summary, const std::string& path);
 
 // Throws std::runtime_error when the scene cannot be loaded or outputs not written;
-// frames that fail are logged with their status and counted, the run goes on.
+// frames that fail (bad request, lost server, scheduled outage) are logged with
+// their status and counted, and the run goes on.
 RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
                       const std::string& out_dir);
 
+// The leading columns of every trajectory.csv; actuator state columns follow.
 inline constexpr const char* kTrajectoryCsvHeader =
     "t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,u_mps,v_mps,w_mps,p_radps,q_radps,r_radps";
 
+// Seeds of the run, all derived from Scenario.seed: the plant of vehicle i, and the
+// frames of sensor j of vehicle i (frame k's seed is MixSeed(SensorSeed(i, j), k)).
+uint64_t VehicleSeed(uint64_t scenario_seed, size_t vehicle_index);
+uint64_t SensorSeed(uint64_t scenario_seed, size_t vehicle_index, size_t sensor_index);
 
 }  // namespace bathyray

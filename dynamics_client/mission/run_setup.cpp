@@ -22,10 +22,100 @@ std::string Resolve(const std::filesystem::path& base, const std::string& name) 
   throw std::runtime_error(source + ": " + message);
 }
 
-void CollectSensors(RunSetup* setup) {
-  setup->sensors.assign(setup->vehicle.sensors().begin(), setup->vehicle.sensors().end());
-  setup->sensors.insert(setup->sensors.end(), setup->scenario.sensors().begin(),
-                        setup->scenario.sensors().end());
+// The sensors a vehicle carries, then those the scenario adds for this run.
+std::vector<v1::SensorConfig> CollectSensors(
+    const v1::VehicleSpec& vehicle,
+    const google::protobuf::RepeatedPtrField<v1::SensorConfig>& extra) {
+  std::vector<v1::SensorConfig> sensors(vehicle.sensors().begin(), vehicle.sensors().end());
+  sensors.insert(sensors.end(), extra.begin(), extra.end());
+  return sensors;
+}
+
+bool SafeName(const std::string& name) {
+  if (name.empty()) return false;
+  for (char ch : name) {
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-')) return false;
+  }
+  return true;
+}
+
+std::string Known(const std::set<std::string>& names) {
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  return known.empty() ? "none" : known;
+}
+
+void ValidateVehicle(const VehicleSetup& v, const std::string& prefix, const std::string& source) {
+  std::ostringstream os;
+  {
+    const std::string error = ValidatePose(v.initial_pose_ned, prefix + "initial_pose_ned");
+    if (!error.empty()) Fail(source, error);
+  }
+  std::set<std::string> thrusters;
+  for (const auto& t : v.vehicle.thrusters()) thrusters.insert(t.name());
+  std::set<std::string> fins;
+  for (const auto& f : v.vehicle.fins()) fins.insert(f.name());
+  double previous_start_s = -1.0;
+  for (size_t i = 0; i < v.commands.size(); ++i) {
+    const v1::CommandSegment& c = v.commands[i];
+    const std::string field = prefix + "commands[" + std::to_string(i) + "]";
+    if (!(c.start_s() >= 0.0) || !(c.start_s() >= previous_start_s)) {
+      os << field << ".start_s must be >= 0 and not before the previous segment, got "
+         << c.start_s();
+      Fail(source, os.str());
+    }
+    previous_start_s = c.start_s();
+    for (const auto& [name, rpm] : c.thruster_rpm()) {
+      if (!thrusters.count(name)) {
+        Fail(source, field + ".thruster_rpm: vehicle '" + v.vehicle.name() +
+                         "' has no thruster '" + name + "' (it has: " + Known(thrusters) + ")");
+      }
+      if (!std::isfinite(rpm)) Fail(source, field + ".thruster_rpm[" + name + "] must be finite");
+    }
+    for (const auto& [name, deg] : c.fin_deg()) {
+      if (!fins.count(name)) {
+        Fail(source, field + ".fin_deg: vehicle '" + v.vehicle.name() + "' has no fin '" + name +
+                         "' (it has: " + Known(fins) + ")");
+      }
+      if (!std::isfinite(deg) || std::abs(deg) > 90.0) {
+        os << field << ".fin_deg[" << name << "] must be in [-90, 90] degrees, got " << deg;
+        Fail(source, os.str());
+      }
+    }
+    if (c.body_velocity_size() != 0) {
+      if (c.body_velocity_size() != 6) {
+        os << field << ".body_velocity needs 6 values (u, v, w, p, q, r), got "
+           << c.body_velocity_size();
+        Fail(source, os.str());
+      }
+      if (!v.vehicle.kinematic_only()) {
+        Fail(source, field + ".body_velocity is only for kinematic vehicles; vehicle '" +
+                         v.vehicle.name() + "' is dynamic (set kinematic_only: true in its file)");
+      }
+      for (double value : c.body_velocity()) {
+        if (!std::isfinite(value)) Fail(source, field + ".body_velocity values must be finite");
+      }
+    }
+  }
+  std::set<std::string> names;
+  for (size_t i = 0; i < v.sensors.size(); ++i) {
+    const v1::SensorConfig& sensor = v.sensors[i];
+    const std::string field = prefix + "sensors[" + std::to_string(i) + "]";
+    if (sensor.name().empty()) Fail(source, field + ".name must be set");
+    if (!SafeName(sensor.name())) {
+      Fail(source, field + ".name '" + sensor.name() + "' may hold only letters, digits, _ and -");
+    }
+    if (!names.insert(sensor.name()).second) {
+      Fail(source, field + ".name '" + sensor.name() + "' is used twice");
+    }
+    if (!(sensor.rate_hz() > 0.0) || sensor.rate_hz() > 1000.0) {
+      os << field << ".rate_hz must be in (0, 1000], got " << sensor.rate_hz();
+      Fail(source, os.str());
+    }
+    if (sensor.spec_case() == v1::SensorConfig::SPEC_NOT_SET) {
+      Fail(source, field + " needs a sensor spec (echo_sounder, side_scan, multibeam, ...)");
+    }
+  }
 }
 
 }  // namespace
@@ -39,34 +129,76 @@ std::string DefaultScenePath() {
 RunSetup LoadScenarioRun(const std::string& scenario_path) {
   RunSetup setup;
   LoadMessageFile(scenario_path, &setup.scenario);
+  const v1::Scenario& s = setup.scenario;
   const std::filesystem::path base = std::filesystem::path(scenario_path).parent_path();
-  if (setup.scenario.vehicle_file().empty()) Fail(scenario_path, "vehicle_file must be set");
-  LoadMessageFile(Resolve(base, setup.scenario.vehicle_file()), &setup.vehicle);
-  const std::string scene_path = setup.scenario.scene_file().empty()
-                                     ? DefaultScenePath()
-                                     : Resolve(base, setup.scenario.scene_file());
+  if (s.vehicles_size() == 0) {
+    if (s.vehicle_file().empty()) Fail(scenario_path, "vehicle_file (or vehicles) must be set");
+    VehicleSetup v;
+    LoadMessageFile(Resolve(base, s.vehicle_file()), &v.vehicle);
+    v.name = v.vehicle.name();
+    v.initial_pose_ned = s.has_initial_pose_ned() ? s.initial_pose_ned() : DefaultStartPose();
+    v.commands.assign(s.commands().begin(), s.commands().end());
+    v.sensors = CollectSensors(v.vehicle, s.sensors());
+    setup.vehicles.push_back(std::move(v));
+  } else {
+    if (!s.vehicle_file().empty() || s.has_initial_pose_ned() || s.commands_size() > 0 ||
+        s.sensors_size() > 0) {
+      Fail(scenario_path, "with vehicles set, vehicle_file, initial_pose_ned, commands and "
+                          "sensors belong inside each vehicles[] entry");
+    }
+    std::set<std::string> names;
+    for (int i = 0; i < s.vehicles_size(); ++i) {
+      const v1::VehicleRun& run = s.vehicles(i);
+      const std::string field = "vehicles[" + std::to_string(i) + "]";
+      if (!SafeName(run.name())) {
+        Fail(scenario_path, field + ".name '" + run.name() +
+                                "' must be set and hold only letters, digits, _ and -");
+      }
+      if (!names.insert(run.name()).second) {
+        Fail(scenario_path, field + ".name '" + run.name() + "' is used twice");
+      }
+      if (run.vehicle_file().empty()) Fail(scenario_path, field + ".vehicle_file must be set");
+      VehicleSetup v;
+      LoadMessageFile(Resolve(base, run.vehicle_file()), &v.vehicle);
+      v.name = run.name();
+      v.out_subdir = "vehicles/" + run.name();
+      v.initial_pose_ned = run.has_initial_pose_ned() ? run.initial_pose_ned() : DefaultStartPose();
+      v.commands.assign(run.commands().begin(), run.commands().end());
+      v.sensors = CollectSensors(v.vehicle, run.sensors());
+      setup.vehicles.push_back(std::move(v));
+    }
+  }
+  const std::string scene_path =
+      s.scene_file().empty() ? DefaultScenePath() : Resolve(base, s.scene_file());
   setup.scene = LoadSceneFile(scene_path);
-  CollectSensors(&setup);
   ValidateRunSetup(setup, scenario_path);
   return setup;
 }
 
 RunSetup MakeOpenLoopRun(const std::string& vehicle_path, double duration_s,
                          const std::map<std::string, double>& thrust_rpm,
-                         const std::string& scene_path) {
+                         const std::string& scene_path,
+                         const std::map<std::string, double>& fin_deg) {
   RunSetup setup;
-  LoadMessageFile(vehicle_path, &setup.vehicle);
-  setup.scenario.set_name("open loop " + setup.vehicle.name());
+  VehicleSetup v;
+  LoadMessageFile(vehicle_path, &v.vehicle);
+  v.name = v.vehicle.name();
+  v.initial_pose_ned = DefaultStartPose();
+  v1::CommandSegment command;
+  command.set_start_s(0.0);
+  for (const auto& [name, rpm] : thrust_rpm) (*command.mutable_thruster_rpm())[name] = rpm;
+  for (const auto& [name, deg] : fin_deg) (*command.mutable_fin_deg())[name] = deg;
+  v.commands.push_back(command);
+  v.sensors = CollectSensors(v.vehicle, {});
+  setup.scenario.set_name("open loop " + v.vehicle.name());
   setup.scenario.set_vehicle_file(vehicle_path);
   setup.scenario.set_scene_file(scene_path);
-  *setup.scenario.mutable_initial_pose_ned() = DefaultStartPose();
+  *setup.scenario.mutable_initial_pose_ned() = v.initial_pose_ned;
   setup.scenario.set_duration_s(duration_s);
-  v1::CommandSegment* command = setup.scenario.add_commands();
-  command->set_start_s(0.0);
-  for (const auto& [name, rpm] : thrust_rpm) (*command->mutable_thruster_rpm())[name] = rpm;
+  *setup.scenario.add_commands() = command;
+  setup.vehicles.push_back(std::move(v));
   setup.scene = LoadSceneFile(scene_path);
-  CollectSensors(&setup);
-  ValidateRunSetup(setup, "--vehicle/--duration/--thrust");
+  ValidateRunSetup(setup, "--vehicle/--duration/--thrust/--fin");
   return setup;
 }
 
@@ -85,76 +217,49 @@ void ValidateRunSetup(const RunSetup& setup, const std::string& source) {
     os << "trajectory_rate_hz must be >= 0, got " << s.trajectory_rate_hz();
     Fail(source, os.str());
   }
-  if (s.has_initial_pose_ned()) {
-    const std::string error = ValidatePose(s.initial_pose_ned(), "initial_pose_ned");
-    if (!error.empty()) Fail(source, error);
+  const v1::Pacing& pacing = s.pacing();
+  if (!(pacing.speedup() >= 0.0) || !std::isfinite(pacing.speedup()) || pacing.speedup() > 1e6) {
+    os << "pacing.speedup must be in [0, 1e6] (0 means 1), got " << pacing.speedup();
+    Fail(source, os.str());
   }
-  std::set<std::string> thrusters;
-  for (const auto& t : setup.vehicle.thrusters()) thrusters.insert(t.name());
-  double previous_start_s = -1.0;
-  for (int i = 0; i < s.commands_size(); ++i) {
-    const v1::CommandSegment& c = s.commands(i);
-    const std::string field = "commands[" + std::to_string(i) + "]";
-    if (!(c.start_s() >= 0.0) || !(c.start_s() >= previous_start_s)) {
-      os << field << ".start_s must be >= 0 and not before the previous segment, got "
-         << c.start_s();
-      Fail(source, os.str());
-    }
-    previous_start_s = c.start_s();
-    for (const auto& [name, rpm] : c.thruster_rpm()) {
-      if (!thrusters.count(name)) {
-        std::string known;
-        for (const auto& t : thrusters) known += (known.empty() ? "" : ", ") + t;
-        Fail(source, field + ".thruster_rpm: vehicle '" + setup.vehicle.name() +
-                         "' has no thruster '" + name + "' (it has: " + known + ")");
-      }
-      if (!std::isfinite(rpm)) Fail(source, field + ".thruster_rpm[" + name + "] must be finite");
-    }
+  if (!(pacing.frame_deadline_s() >= 0.0) || !std::isfinite(pacing.frame_deadline_s())) {
+    os << "pacing.frame_deadline_s must be >= 0, got " << pacing.frame_deadline_s();
+    Fail(source, os.str());
   }
-  std::set<std::string> names;
-  for (size_t i = 0; i < setup.sensors.size(); ++i) {
-    const v1::SensorConfig& sensor = setup.sensors[i];
-    const std::string field = "sensors[" + std::to_string(i) + "]";
-    if (sensor.name().empty()) Fail(source, field + ".name must be set");
-    for (char ch : sensor.name()) {
-      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-')) {
-        Fail(source, field + ".name '" + sensor.name() + "' may hold only letters, digits, _ and -");
-      }
-    }
-    if (!names.insert(sensor.name()).second) {
-      Fail(source, field + ".name '" + sensor.name() + "' is used twice");
-    }
-    if (!(sensor.rate_hz() > 0.0) || sensor.rate_hz() > 1000.0) {
-      os << field << ".rate_hz must be in (0, 1000], got " << sensor.rate_hz();
-      Fail(source, os.str());
-    }
-    if (sensor.spec_case() == v1::SensorConfig::SPEC_NOT_SET) {
-      Fail(source, field + " needs a sensor spec (echo_sounder, side_scan or multibeam)");
-    }
+  if (setup.vehicles.empty()) Fail(source, "the run has no vehicle");
+  for (size_t i = 0; i < setup.vehicles.size(); ++i) {
+    ValidateVehicle(setup.vehicles[i],
+                    s.vehicles_size() > 0 ? "vehicles[" + std::to_string(i) + "]." : "", source);
   }
 }
 
 std::map<std::string, double> ParseThrustList(const std::string& list) {
+  return ParseNamedValues(list, "--thrust", "rpm");
+}
+
+std::map<std::string, double> ParseNamedValues(const std::string& list, const std::string& flag,
+                                               const std::string& unit) {
   std::map<std::string, double> out;
   std::stringstream ss(list);
   std::string item;
   while (std::getline(ss, item, ',')) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
-      throw std::invalid_argument("--thrust: '" + item + "' is not NAME=RPM");
+      throw std::invalid_argument(flag + ": '" + item + "' is not NAME=VALUE");
     }
     const std::string name = item.substr(0, eq);
     const std::string value = item.substr(eq + 1);
     char* end = nullptr;
-    const double rpm = std::strtod(value.c_str(), &end);
-    if (end == value.c_str() || *end != '\0' || !std::isfinite(rpm)) {
-      throw std::invalid_argument("--thrust: '" + item + "': '" + value + "' is not a number of rpm");
+    const double number = std::strtod(value.c_str(), &end);
+    if (end == value.c_str() || *end != '\0' || !std::isfinite(number)) {
+      throw std::invalid_argument(flag + ": '" + item + "': '" + value + "' is not a number of " +
+                                  unit);
     }
-    if (!out.emplace(name, rpm).second) {
-      throw std::invalid_argument("--thrust: thruster '" + name + "' is given twice");
+    if (!out.emplace(name, number).second) {
+      throw std::invalid_argument(flag + ": '" + name + "' is given twice");
     }
   }
-  if (out.empty()) throw std::invalid_argument("--thrust: empty list");
+  if (out.empty()) throw std::invalid_argument(flag + ": empty list");
   return out;
 }
 

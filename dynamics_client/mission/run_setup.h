@@ -1,5 +1,6 @@
 // Everything one run needs, read and validated from files before anything flies:
-// the scenario, its vehicle, its scene (file contents included) and its sensors.
+// the scenario, its vehicles (each with its vehicle file, start pose, commands and
+// sensors), and its scene (file contents included).
 #pragma once
 
 #include <map>
@@ -12,12 +13,24 @@
 
 namespace bathyray {
 
-struct RunSetup {
-  v1::Scenario scenario;
+struct VehicleSetup {
+  // Unique in the run: VehicleRun.name, or the vehicle file's name for a
+  // single-vehicle scenario.
+  std::string name;
+  // Output folder of this vehicle relative to the run's: "" when the scenario flies
+  // one vehicle (outputs at the top, as before), "vehicles/NAME" when several.
+  std::string out_subdir;
   v1::VehicleSpec vehicle;
-  v1::SceneDescription scene;
+  v1::Pose initial_pose_ned;
+  std::vector<v1::CommandSegment> commands;
   // The vehicle's sensors followed by the scenario's.
   std::vector<v1::SensorConfig> sensors;
+};
+
+struct RunSetup {
+  v1::Scenario scenario;
+  v1::SceneDescription scene;
+  std::vector<VehicleSetup> vehicles;
 };
 
 // Default start of an open-loop run: 20 m north and 100 m east of the sample
@@ -30,17 +43,23 @@ std::string DefaultScenePath();
 // Throws std::runtime_error naming the file and field.
 RunSetup LoadScenarioRun(const std::string& scenario_path);
 
-// An open-loop run without a scenario file: constant thruster speeds from t = 0.
+// An open-loop run without a scenario file: constant thruster commands and fin angles
+// (degrees) from t = 0.
 RunSetup MakeOpenLoopRun(const std::string& vehicle_path, double duration_s,
                          const std::map<std::string, double>& thrust_rpm,
-                         const std::string& scene_path);
+                         const std::string& scene_path,
+                         const std::map<std::string, double>& fin_deg = {});
 
-// Checks the scenario against its vehicle: durations, step, thruster names in
+// Checks the scenario against its vehicles: durations, step, actuator names in
 // commands, sensor names and rates. Throws std::runtime_error naming `source` and the
 // field.
 void ValidateRunSetup(const RunSetup& setup, const std::string& source);
 
-// Parses "NAME=RPM[,NAME=RPM...]"; throws std::invalid_argument naming the bad item.
+// Parses "NAME=VALUE[,NAME=VALUE...]" for `flag` (e.g. "--thrust", unit "rpm");
+// throws std::invalid_argument naming the flag and the bad item.
+std::map<std::string, double> ParseNamedValues(const std::string& list, const std::string& flag,
+                                               const std::string& unit);
+// ParseNamedValues(list, "--thrust", "rpm").
 std::map<std::string, double> ParseThrustList(const std::string& list);
 
 }  // namespace bathyray

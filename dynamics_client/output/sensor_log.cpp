@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <vector>
@@ -16,171 +18,253 @@
 namespace bathyray {
 namespace {
 
-std::string ToJsonLine(const google::protobuf::Message& message) {
-  google::protobuf::util::JsonPrintOptions options;
-  options.preserve_proto_field_names = true;
-  options.always_print_primitive_fields = true;
-  std::string json;
-  (void)google::protobuf::util::MessageToJsonString(message, &json, options);
-  return json;
-}
+// Every frame's full result as protobuf JSON, one per line.
+class JsonlWriter {
+ public:
+  explicit JsonlWriter(const std::string& path) : path_(path), out_(path) {
+    if (!out_) throw std::runtime_error(path + ": cannot open for writing");
+    options_.preserve_proto_field_names = true;
+    options_.always_print_primitive_fields = true;
+  }
+  void Add(const google::protobuf::Message& message) {
+    line_.clear();
+    (void)google::protobuf::util::MessageToJsonString(message, &line_, options_);
+    out_ << line_ << '\n';
+  }
+  void Close() {
+    out_.close();
+    if (!out_) throw std::runtime_error(path_ + ": write failed");
+  }
 
-void WriteJsonl(std::span<const v1::RenderResult* const> frames, const std::string& path) {
-  std::ofstream out(path);
-  for (const v1::RenderResult* frame : frames) out << ToJsonLine(*frame) << '\n';
-  if (!out) throw std::runtime_error(path + ": write failed");
-}
+ private:
+  std::string path_;
+  std::ofstream out_;
+  google::protobuf::util::JsonPrintOptions options_;
+  std::string line_;
+};
 
-void AddRange(double range_m, double* sum_m, SensorSummary* s, uint64_t* count) {
-  s->min_range_m = *count == 0 ? range_m : std::min(s->min_range_m, range_m);
-  s->max_range_m = std::max(s->max_range_m, range_m);
-  *sum_m += range_m;
-  ++*count;
-}
-
-void WriteEcho(std::span<const v1::RenderResult* const> frames, const std::string& base,
-               SensorSummary* summary) {
-  CsvWriter csv(base + ".csv", kEchoSounderCsvHeader);
+// Running min / mean / max of ranges.
+struct RangeStats {
+  uint64_t count = 0;
   double sum_m = 0.0;
-  for (const v1::RenderResult* frame : frames) {
-    const v1::EchoSounderResult& echo = frame->echo_sounder();
-    if (echo.has_return()) AddRange(echo.range_m(), &sum_m, summary, &summary->returns);
-    csv.Add(echo.t_s()).Add(frame->sequence()).Add(static_cast<uint64_t>(frame->status_code()))
+  void Add(double range_m, SensorSummary* s) {
+    s->min_range_m = count == 0 ? range_m : std::min(s->min_range_m, range_m);
+    s->max_range_m = count == 0 ? range_m : std::max(s->max_range_m, range_m);
+    sum_m += range_m;
+    ++count;
+  }
+  void Finish(SensorSummary* s) const {
+    if (count > 0) s->mean_range_m = sum_m / static_cast<double>(count);
+  }
+};
+
+// The parts every kind shares: CSV, JSONL and the counts.
+class LogBase : public SensorLog {
+ protected:
+  LogBase(const v1::SensorConfig& config, const std::string& base_path, const char* kind,
+          const char* header)
+      : base_(base_path), csv_(base_path + ".csv", header), jsonl_(base_path + ".jsonl") {
+    summary_.name = config.name();
+    summary_.kind = kind;
+  }
+  void Count(const v1::RenderResult& frame, bool late) {
+    ++summary_.frames;
+    if (frame.status_code() != 0) ++summary_.failed;
+    if (late) ++summary_.late;
+    jsonl_.Add(frame);
+  }
+  SensorSummary FinishBase() {
+    csv_.Close();
+    jsonl_.Close();
+    return summary_;
+  }
+  std::string base_;
+  CsvWriter csv_;
+  JsonlWriter jsonl_;
+  SensorSummary summary_;
+};
+
+class EchoSounderLog final : public LogBase {
+ public:
+  EchoSounderLog(const v1::SensorConfig& config, const std::string& base)
+      : LogBase(config, base, "echo_sounder", kEchoSounderCsvHeader) {}
+
+  void Add(const v1::RenderResult& frame, bool late) override {
+    Count(frame, late);
+    const v1::EchoSounderResult& echo = frame.echo_sounder();
+    if (echo.has_return()) {
+      ranges_.Add(echo.range_m(), &summary_);
+      ++summary_.returns;
+    }
+    csv_.Add(echo.t_s()).Add(frame.sequence()).Add(static_cast<uint64_t>(frame.status_code()))
         .Add(static_cast<uint64_t>(echo.has_return() ? 1 : 0)).Add(echo.range_m())
         .Add(echo.two_way_travel_time_s());
     for (int k = 0; k < 3; ++k) {
       if (echo.hit_ned_m_size() == 3) {
-        csv.Add(echo.hit_ned_m(k));
+        csv_.Add(echo.hit_ned_m(k));
       } else {
-        csv.Add(std::string_view{});  // no return: no hit point
+        csv_.Add(std::string_view{});  // no return: no hit point
       }
     }
-    csv.Add(static_cast<uint64_t>(echo.object_id())).Add(static_cast<uint64_t>(echo.rays_hit()));
-    csv.EndRow();
+    csv_.Add(static_cast<uint64_t>(echo.object_id())).Add(static_cast<uint64_t>(echo.rays_hit()))
+        .Add(static_cast<uint64_t>(late ? 1 : 0));
+    csv_.EndRow();
   }
-  csv.Close();
-  if (summary->returns > 0) summary->mean_range_m = sum_m / static_cast<double>(summary->returns);
-}
 
-// Rows are pings in time order; port on the left (far to near), starboard on the right
-// (near to far), so nadir is in the middle. Grey levels map the spec's quantisation
-// range of dB linearly onto 0..255; failed pings are black rows.
-void WriteWaterfall(const v1::SideScanSpec& spec, std::span<const v1::RenderResult* const> frames,
-                    const std::string& path) {
-  const int samples = static_cast<int>(spec.samples_per_channel());
-  if (frames.empty() || samples == 0) return;
-  cv::Mat image(static_cast<int>(frames.size()), 2 * samples, CV_8UC1, cv::Scalar(0));
-  const double lo = spec.signal().quantisation_min_db();
-  const double span = std::max(1e-9, spec.signal().quantisation_max_db() - lo);
-  auto grey = [&](float db) {
-    return static_cast<uint8_t>(std::lround(std::clamp((db - lo) / span, 0.0, 1.0) * 255.0));
-  };
-  for (int row = 0; row < image.rows; ++row) {
-    const v1::SideScanResult& ping = frames[row]->side_scan();
-    if (ping.port_size() != samples || ping.starboard_size() != samples) continue;
-    uint8_t* pixels = image.ptr<uint8_t>(row);
-    for (int k = 0; k < samples; ++k) {
-      pixels[samples - 1 - k] = grey(ping.port(k));
-      pixels[samples + k] = grey(ping.starboard(k));
+  SensorSummary Finish() override {
+    ranges_.Finish(&summary_);
+    return FinishBase();
+  }
+
+ private:
+  RangeStats ranges_;
+};
+
+// The waterfall: rows are pings in time order; port on the left (far to near),
+// starboard on the right (near to far), so nadir is in the middle. Grey levels map the
+// spec's quantisation range of dB linearly onto 0..255; failed pings are black rows.
+class SideScanLog final : public LogBase {
+ public:
+  SideScanLog(const v1::SensorConfig& config, const std::string& base)
+      : LogBase(config, base, "side_scan", kSideScanCsvHeader),
+        samples_(static_cast<int>(config.side_scan().samples_per_channel())),
+        lo_db_(config.side_scan().signal().quantisation_min_db()),
+        span_db_(std::max(1e-9, config.side_scan().signal().quantisation_max_db() - lo_db_)) {}
+
+  void Add(const v1::RenderResult& frame, bool late) override {
+    Count(frame, late);
+    const v1::SideScanResult& ping = frame.side_scan();
+    if (frame.status_code() == 0) ++summary_.returns;
+    csv_.Add(ping.t_s()).Add(frame.sequence()).Add(static_cast<uint64_t>(frame.status_code()))
+        .Add(static_cast<uint64_t>(ping.port_size())).Add(ping.sample_spacing_m())
+        .Add(ping.rays_traced()).Add(static_cast<uint64_t>(late ? 1 : 0));
+    csv_.EndRow();
+    if (samples_ <= 0) return;
+    const size_t row = waterfall_.size();
+    waterfall_.resize(row + 2 * static_cast<size_t>(samples_), 0);
+    if (ping.port_size() != samples_ || ping.starboard_size() != samples_) return;
+    uint8_t* pixels = waterfall_.data() + row;
+    for (int k = 0; k < samples_; ++k) {
+      pixels[samples_ - 1 - k] = Grey(ping.port(k));
+      pixels[samples_ + k] = Grey(ping.starboard(k));
     }
   }
-  if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write PNG");
-}
 
-void WriteSideScan(const v1::SensorConfig& config, std::span<const v1::RenderResult* const> frames,
-                   const std::string& base, SensorSummary* summary) {
-  CsvWriter csv(base + ".csv", kSideScanCsvHeader);
-  for (const v1::RenderResult* frame : frames) {
-    const v1::SideScanResult& ping = frame->side_scan();
-    if (frame->status_code() == 0) ++summary->returns;
-    csv.Add(ping.t_s()).Add(frame->sequence()).Add(static_cast<uint64_t>(frame->status_code()))
-        .Add(static_cast<uint64_t>(ping.port_size())).Add(ping.sample_spacing_m())
-        .Add(ping.rays_traced());
-    csv.EndRow();
+  SensorSummary Finish() override {
+    SensorSummary summary = FinishBase();
+    if (samples_ > 0 && !waterfall_.empty()) {
+      const int rows = static_cast<int>(waterfall_.size() / (2 * static_cast<size_t>(samples_)));
+      const cv::Mat image(rows, 2 * samples_, CV_8UC1, waterfall_.data());
+      const std::string path = base_ + "_waterfall.png";
+      if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write PNG");
+    }
+    return summary;
   }
-  csv.Close();
-  WriteWaterfall(config.side_scan(), frames, base + "_waterfall.png");
-}
 
-// ASCII PLY of every valid detection in NED: x north, y east, z down (metres), the
-// beam's intensity (dB), its ping index and beam index.
-void WriteMultibeam(std::span<const v1::RenderResult* const> frames, const std::string& base,
-                    SensorSummary* summary) {
-  CsvWriter csv(base + ".csv", kMultibeamCsvHeader);
-  uint64_t points = 0;
-  double sum_m = 0.0;
-  uint64_t ranges = 0;
-  for (const v1::RenderResult* frame : frames) {
-    const v1::MultibeamResult& ping = frame->multibeam();
+ private:
+  uint8_t Grey(float db) const {
+    return static_cast<uint8_t>(std::lround(std::clamp((db - lo_db_) / span_db_, 0.0, 1.0) * 255.0));
+  }
+  int samples_;
+  double lo_db_;
+  double span_db_;
+  std::vector<uint8_t> waterfall_;
+};
+
+// NAME.ply: ASCII PLY of every valid detection in NED: x north, y east, z down
+// (metres), the beam's intensity (dB), its ping index and beam index. The vertex
+// count is known only at the end, so the body is spooled to NAME.ply.part first.
+class MultibeamLog final : public LogBase {
+ public:
+  MultibeamLog(const v1::SensorConfig& config, const std::string& base)
+      : LogBase(config, base, "multibeam", kMultibeamCsvHeader),
+        body_path_(base + ".ply.part"), body_(body_path_) {
+    if (!body_) throw std::runtime_error(body_path_ + ": cannot open for writing");
+  }
+
+  void Add(const v1::RenderResult& frame, bool late) override {
+    Count(frame, late);
+    const v1::MultibeamResult& ping = frame.multibeam();
     uint64_t valid = 0;
     double min_depth = 0.0, max_depth = 0.0;
-    for (const v1::MultibeamBeam& beam : ping.beams()) {
+    for (int b = 0; b < ping.beams_size(); ++b) {
+      const v1::MultibeamBeam& beam = ping.beams(b);
       if (!beam.valid() || beam.point_ned_m_size() != 3) continue;
       const double depth = beam.point_ned_m(2);
       min_depth = valid == 0 ? depth : std::min(min_depth, depth);
       max_depth = valid == 0 ? depth : std::max(max_depth, depth);
-      AddRange(beam.range_m(), &sum_m, summary, &ranges);
+      ranges_.Add(beam.range_m(), &summary_);
       ++valid;
+      body_ << FormatDouble(beam.point_ned_m(0)) << ' ' << FormatDouble(beam.point_ned_m(1)) << ' '
+            << FormatDouble(beam.point_ned_m(2)) << ' ' << FormatDouble(beam.intensity_db()) << ' '
+            << ping_index_ << ' ' << b << '\n';
     }
-    points += valid;
-    if (valid > 0) ++summary->returns;
-    csv.Add(ping.t_s()).Add(frame->sequence()).Add(static_cast<uint64_t>(frame->status_code()))
+    ++ping_index_;
+    points_ += valid;
+    if (valid > 0) ++summary_.returns;
+    csv_.Add(ping.t_s()).Add(frame.sequence()).Add(static_cast<uint64_t>(frame.status_code()))
         .Add(static_cast<uint64_t>(ping.beams_size())).Add(valid);
     if (valid > 0) {
-      csv.Add(min_depth).Add(max_depth);
+      csv_.Add(min_depth).Add(max_depth);
     } else {
-      csv.Add(std::string_view{}).Add(std::string_view{});
+      csv_.Add(std::string_view{}).Add(std::string_view{});
     }
-    csv.Add(ping.rays_traced());
-    csv.EndRow();
+    csv_.Add(ping.rays_traced()).Add(static_cast<uint64_t>(late ? 1 : 0));
+    csv_.EndRow();
   }
-  csv.Close();
-  if (ranges > 0) summary->mean_range_m = sum_m / static_cast<double>(ranges);
 
-  std::ofstream ply(base + ".ply");
-  ply << "ply\nformat ascii 1.0\ncomment Bathyray multibeam detections, NED metres\n"
-      << "element vertex " << points << "\nproperty double x\nproperty double y\n"
-      << "property double z\nproperty float intensity_db\nproperty uint ping\n"
-      << "property uint beam\nend_header\n";
-  for (size_t p = 0; p < frames.size(); ++p) {
-    const v1::MultibeamResult& ping = frames[p]->multibeam();
-    for (int b = 0; b < ping.beams_size(); ++b) {
-      const v1::MultibeamBeam& beam = ping.beams(b);
-      if (!beam.valid() || beam.point_ned_m_size() != 3) continue;
-      ply << FormatDouble(beam.point_ned_m(0)) << ' ' << FormatDouble(beam.point_ned_m(1)) << ' '
-          << FormatDouble(beam.point_ned_m(2)) << ' ' << FormatDouble(beam.intensity_db()) << ' '
-          << p << ' ' << b << '\n';
-    }
+  SensorSummary Finish() override {
+    ranges_.Finish(&summary_);
+    SensorSummary summary = FinishBase();
+    body_.close();
+    if (!body_) throw std::runtime_error(body_path_ + ": write failed");
+    const std::string path = base_ + ".ply";
+    std::ofstream ply(path, std::ios::binary);
+    ply << "ply\nformat ascii 1.0\ncomment Bathyray multibeam detections, NED metres\n"
+        << "element vertex " << points_ << "\nproperty double x\nproperty double y\n"
+        << "property double z\nproperty float intensity_db\nproperty uint ping\n"
+        << "property uint beam\nend_header\n";
+    std::ifstream body(body_path_, std::ios::binary);
+    if (points_ > 0) ply << body.rdbuf();
+    body.close();
+    ply.close();
+    if (!ply) throw std::runtime_error(path + ": write failed");
+    std::error_code ignored;
+    std::filesystem::remove(body_path_, ignored);
+    return summary;
   }
-  if (!ply) throw std::runtime_error(base + ".ply: write failed");
-}
+
+ private:
+  std::string body_path_;
+  std::ofstream body_;
+  uint64_t points_ = 0;
+  uint64_t ping_index_ = 0;
+  RangeStats ranges_;
+};
 
 }  // namespace
+
+std::unique_ptr<SensorLog> MakeSensorLog(const v1::SensorConfig& config,
+                                         const std::string& base_path) {
+  switch (config.spec_case()) {
+    case v1::SensorConfig::kEchoSounder:
+      return std::make_unique<EchoSounderLog>(config, base_path);
+    case v1::SensorConfig::kSideScan:
+      return std::make_unique<SideScanLog>(config, base_path);
+    case v1::SensorConfig::kMultibeam:
+      return std::make_unique<MultibeamLog>(config, base_path);
+    default:
+      break;
+  }
+  throw std::invalid_argument("sensor '" + config.name() + "' is not a rendered sensor kind");
+}
 
 SensorSummary WriteSensorLog(const v1::SensorConfig& config,
                              std::span<const v1::RenderResult* const> frames,
                              const std::string& base_path) {
-  SensorSummary summary;
-  summary.name = config.name();
-  summary.frames = frames.size();
-  switch (config.spec_case()) {
-    case v1::SensorConfig::kEchoSounder:
-      summary.kind = "echo_sounder";
-      WriteEcho(frames, base_path, &summary);
-      break;
-    case v1::SensorConfig::kSideScan:
-      summary.kind = "side_scan";
-      WriteSideScan(config, frames, base_path, &summary);
-      break;
-    case v1::SensorConfig::kMultibeam:
-      summary.kind = "multibeam";
-      WriteMultibeam(frames, base_path, &summary);
-      break;
-    case v1::SensorConfig::SPEC_NOT_SET:
-      break;
-  }
-  WriteJsonl(frames, base_path + ".jsonl");
-  return summary;
+  auto log = MakeSensorLog(config, base_path);
+  for (const v1::RenderResult* frame : frames) log->Add(*frame, /*late=*/false);
+  return log->Finish();
 }
 
 }  // namespace bathyray

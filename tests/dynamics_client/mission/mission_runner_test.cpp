@@ -13,6 +13,8 @@ namespace bathyray {
 namespace {
 
 const std::string kSource = BATHYRAY_SOURCE_DIR;
+// URIS's four thrusters, one command column each.
+constexpr size_t kUrisActuatorColumns = 4;
 
 std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
   std::ifstream in(path);
@@ -35,7 +37,7 @@ RunSetup SurgeOverFlatSeabed() {
                                    kSource + "/terrains/flat_30m.asc");
   setup.scenario.mutable_initial_pose_ned()->mutable_position_m()->set_x(100.0);
   setup.scenario.set_trajectory_rate_hz(10.0);
-  setup.sensors[0].set_rate_hz(10.0);
+  setup.vehicles[0].sensors[0].set_rate_hz(10.0);
   return setup;
 }
 
@@ -51,7 +53,7 @@ TEST(MissionRunnerTest, WritesTrajectoryAndSensorLogsThatMatchTheAnalyticRun) {
 
   const auto trajectory = ReadCsv(out + "/trajectory.csv");
   ASSERT_EQ(trajectory.size(), 102u);  // header + 0, 0.1, ..., 10 s
-  EXPECT_EQ(trajectory[0].size(), 13u);
+  EXPECT_EQ(trajectory[0].size(), 13u + kUrisActuatorColumns);
   EXPECT_EQ(trajectory[0][0], "t_s");
   EXPECT_EQ(trajectory[0][7], "u_mps");
   const auto& last = trajectory.back();
@@ -76,8 +78,9 @@ TEST(MissionRunnerTest, WritesTrajectoryAndSensorLogsThatMatchTheAnalyticRun) {
   int lines = 0;
   for (std::string line; std::getline(jsonl, line);) ++lines;
   EXPECT_EQ(lines, 101);
-  ASSERT_EQ(summary.sensors.size(), 1u);
-  EXPECT_EQ(summary.sensors[0].returns, 101u);
+  ASSERT_EQ(summary.vehicles.size(), 1u);
+  ASSERT_EQ(summary.vehicles[0].sensors.size(), 1u);
+  EXPECT_EQ(summary.vehicles[0].sensors[0].returns, 101u);
 }
 
 TEST(MissionRunnerTest, SameRunSameBytes) {

@@ -16,13 +16,17 @@ const std::string kUris = kSource + "/dynamics_client/vehicles/uris.yaml";
 
 TEST(RunSetupTest, DemoScenarioLoadsWithItsVehicleSceneAndSensors) {
   const RunSetup setup = LoadScenarioRun(kSource + "/dynamics_client/scenarios/uris_survey.yaml");
-  EXPECT_EQ(setup.vehicle.name(), "URIS");
-  EXPECT_EQ(setup.vehicle.thrusters_size(), 4);
-  ASSERT_EQ(setup.sensors.size(), 3u);  // the vehicle's echo-sounder, then the scenario's
-  EXPECT_EQ(setup.sensors[0].name(), "downward");
-  EXPECT_TRUE(setup.sensors[0].has_echo_sounder());
-  EXPECT_TRUE(setup.sensors[1].has_side_scan());
-  EXPECT_TRUE(setup.sensors[2].has_multibeam());
+  ASSERT_EQ(setup.vehicles.size(), 1u);
+  const VehicleSetup& v = setup.vehicles[0];
+  EXPECT_EQ(v.vehicle.name(), "URIS");
+  EXPECT_EQ(v.out_subdir, "");  // one vehicle: outputs at the top of the folder
+  EXPECT_EQ(v.vehicle.thrusters_size(), 4);
+  ASSERT_EQ(v.sensors.size(), 3u);  // the vehicle's echo-sounder, then the scenario's
+  EXPECT_EQ(v.sensors[0].name(), "downward");
+  EXPECT_TRUE(v.sensors[0].has_echo_sounder());
+  EXPECT_TRUE(v.sensors[1].has_side_scan());
+  EXPECT_TRUE(v.sensors[2].has_multibeam());
+  EXPECT_EQ(v.initial_pose_ned.position_m().z(), 2.0);
   // The client reads the scene's files and sends their bytes.
   EXPECT_EQ(setup.scene.terrain().file().name(), "sample_bay.asc");
   EXPECT_FALSE(setup.scene.terrain().file().content().empty());
@@ -68,6 +72,41 @@ TEST(RunSetupTest, ScenarioErrorsNameTheFileAndField) {
   std::ofstream(path) << "vehicle_file: no_such_vehicle.yaml\nduration_s: 10\n";
   EXPECT_THAT([&] { LoadScenarioRun(path); },
               ThrowsMessage<std::runtime_error>(HasSubstr("no_such_vehicle.yaml")));
+}
+
+TEST(RunSetupTest, SeveralVehiclesEachWithTheirOwnFolderAndSensors) {
+  const std::string path = ::testing::TempDir() + "two_vehicles.yaml";
+  std::ofstream(path) << "duration_s: 5\nvehicles:\n"
+                      << "  - {name: alpha, vehicle_file: " << kUris << "}\n"
+                      << "  - name: beta\n    vehicle_file: " << kUris << "\n"
+                      << "    initial_pose_ned: {position_m: {x: 1, y: 2, z: 3}, orientation: {w: 1}}\n"
+                      << "    sensors: [{name: extra, rate_hz: 2, echo_sounder: {max_range_m: 5}}]\n";
+  const RunSetup setup = LoadScenarioRun(path);
+  ASSERT_EQ(setup.vehicles.size(), 2u);
+  EXPECT_EQ(setup.vehicles[0].name, "alpha");
+  EXPECT_EQ(setup.vehicles[0].out_subdir, "vehicles/alpha");
+  EXPECT_EQ(setup.vehicles[0].sensors.size(), 1u);
+  EXPECT_EQ(setup.vehicles[1].out_subdir, "vehicles/beta");
+  EXPECT_EQ(setup.vehicles[1].sensors.size(), 2u);
+  EXPECT_EQ(setup.vehicles[1].initial_pose_ned.position_m().z(), 3.0);
+
+  std::ofstream(path) << "duration_s: 5\nvehicles:\n"
+                      << "  - {name: alpha, vehicle_file: " << kUris << "}\n"
+                      << "  - {name: alpha, vehicle_file: " << kUris << "}\n";
+  EXPECT_THAT([&] { LoadScenarioRun(path); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("vehicles[1].name 'alpha' is used twice")));
+  std::ofstream(path) << "duration_s: 5\nvehicle_file: " << kUris << "\nvehicles:\n"
+                      << "  - {name: alpha, vehicle_file: " << kUris << "}\n";
+  EXPECT_THAT([&] { LoadScenarioRun(path); },
+              ThrowsMessage<std::runtime_error>(HasSubstr("belong inside each vehicles[] entry")));
+}
+
+TEST(RunSetupTest, FinCommandsAreCheckedAgainstTheVehicle) {
+  EXPECT_THAT([] { MakeOpenLoopRun(kUris, 5.0, {}, DefaultScenePath(), {{"rudder", 5}}); },
+              ThrowsMessage<std::runtime_error>(
+                  AllOf(HasSubstr("has no fin 'rudder'"), HasSubstr("it has: none"))));
+  EXPECT_THROW(ParseNamedValues("rudder=ten", "--fin", "degrees"), std::invalid_argument);
+  EXPECT_EQ(ParseNamedValues("rudder=5,stern=-3", "--fin", "degrees").at("stern"), -3.0);
 }
 
 TEST(RunSetupTest, ThrustListParsing) {
