@@ -35,6 +35,13 @@ struct VehicleSummary {
   Eigen::Vector3d end_ned_m = Eigen::Vector3d::Zero();
   double distance_m = 0.0;
   double max_speed_mps = 0.0;
+  bool has_mission = false;
+  bool mission_finished = false;
+  // Samples of contact sensors that reported a collision, and the first one's time.
+  uint64_t collisions = 0;
+  double first_collision_t_s = 0.0;
+  // Rendered and internal sensors, in the vehicle's order. Internal sensors: frames =
+  // samples, returns = valid samples (DVL: min/max_range_m are altitudes in lock).
   std::vector<SensorSummary> sensors;
 };
 

@@ -6,7 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dynamics_client/dynamics/vehicle_model.h"
+#include "dynamics_client/environment/environment_model.h"
+#include "dynamics_client/guidance/mission_controller.h"
+#include "dynamics_client/mission/fault_schedule.h"
 #include "dynamics_client/mission/scene_file.h"
+#include "dynamics_client/sensors/internal/internal_sensor.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
 
@@ -47,6 +52,23 @@ std::string Known(const std::set<std::string>& names) {
 
 void ValidateVehicle(const VehicleSetup& v, const std::string& prefix, const std::string& source) {
   std::ostringstream os;
+  VehicleModel model;
+  try {
+    model = MakeVehicleModel(v.vehicle);
+  } catch (const std::invalid_argument& e) {
+    Fail(source, prefix + "vehicle '" + v.vehicle.name() + "': " + e.what());
+  }
+  if (v.mission) {
+    if (!v.commands.empty()) {
+      Fail(source, prefix + "commands and " + prefix +
+                       "mission exclude each other: the mission drives every actuator");
+    }
+    try {
+      MissionController controller(*v.mission, model, prefix + "mission");
+    } catch (const std::invalid_argument& e) {
+      Fail(source, e.what());
+    }
+  }
   {
     const std::string error = ValidatePose(v.initial_pose_ned, prefix + "initial_pose_ned");
     if (!error.empty()) Fail(source, error);
@@ -115,6 +137,13 @@ void ValidateVehicle(const VehicleSetup& v, const std::string& prefix, const std
     if (sensor.spec_case() == v1::SensorConfig::SPEC_NOT_SET) {
       Fail(source, field + " needs a sensor spec (echo_sounder, side_scan, multibeam, ...)");
     }
+    if (IsInternalSensor(sensor)) {
+      try {
+        (void)MakeInternalSensor(sensor, 0);
+      } catch (const std::invalid_argument& e) {
+        Fail(source, field + ": " + e.what());
+      }
+    }
   }
 }
 
@@ -139,12 +168,13 @@ RunSetup LoadScenarioRun(const std::string& scenario_path) {
     v.initial_pose_ned = s.has_initial_pose_ned() ? s.initial_pose_ned() : DefaultStartPose();
     v.commands.assign(s.commands().begin(), s.commands().end());
     v.sensors = CollectSensors(v.vehicle, s.sensors());
+    if (s.has_mission()) v.mission = s.mission();
     setup.vehicles.push_back(std::move(v));
   } else {
     if (!s.vehicle_file().empty() || s.has_initial_pose_ned() || s.commands_size() > 0 ||
-        s.sensors_size() > 0) {
-      Fail(scenario_path, "with vehicles set, vehicle_file, initial_pose_ned, commands and "
-                          "sensors belong inside each vehicles[] entry");
+        s.sensors_size() > 0 || s.has_mission()) {
+      Fail(scenario_path, "with vehicles set, vehicle_file, initial_pose_ned, commands, "
+                          "sensors and mission belong inside each vehicles[] entry");
     }
     std::set<std::string> names;
     for (int i = 0; i < s.vehicles_size(); ++i) {
@@ -165,6 +195,7 @@ RunSetup LoadScenarioRun(const std::string& scenario_path) {
       v.initial_pose_ned = run.has_initial_pose_ned() ? run.initial_pose_ned() : DefaultStartPose();
       v.commands.assign(run.commands().begin(), run.commands().end());
       v.sensors = CollectSensors(v.vehicle, run.sensors());
+      if (run.has_mission()) v.mission = run.mission();
       setup.vehicles.push_back(std::move(v));
     }
   }
@@ -230,6 +261,24 @@ void ValidateRunSetup(const RunSetup& setup, const std::string& source) {
   for (size_t i = 0; i < setup.vehicles.size(); ++i) {
     ValidateVehicle(setup.vehicles[i],
                     s.vehicles_size() > 0 ? "vehicles[" + std::to_string(i) + "]." : "", source);
+  }
+  try {
+    (void)MakeEnvironmentModel(s.environment());
+  } catch (const std::invalid_argument& e) {
+    Fail(source, std::string("environment.") + e.what());
+  }
+  std::vector<FaultTargetNames> targets;
+  for (const VehicleSetup& v : setup.vehicles) {
+    FaultTargetNames names;
+    names.vehicle = v.name;
+    for (const auto& t : v.vehicle.thrusters()) names.thrusters.push_back(t.name());
+    for (const auto& sensor : v.sensors) names.sensors.push_back(sensor.name());
+    targets.push_back(std::move(names));
+  }
+  try {
+    FaultSchedule schedule(s.faults(), targets);
+  } catch (const std::invalid_argument& e) {
+    Fail(source, e.what());
   }
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ struct VehicleSetup {
   std::vector<v1::CommandSegment> commands;
   // The vehicle's sensors followed by the scenario's.
   std::vector<v1::SensorConfig> sensors;
+  // Closed-loop guidance, when the scenario gives one.
+  std::optional<v1::MissionSpec> mission;
 };
 
 struct RunSetup {

@@ -30,7 +30,7 @@ void FrameStream::Send(v1::RenderRequest request) {
       result.set_status_code(grpc::StatusCode::RESOURCE_EXHAUSTED);
       result.set_status_message("client window of " + std::to_string(options_.window) +
                                 " frames in flight is full; frame not sent");
-      arrived_[request.sequence()] = Arrived{std::move(result), Clock::now()};
+      arrived_[request.sequence()] = ArrivedResult{std::move(result), Clock::now()};
       return;
     }
     changed_.wait(lock, [&] { return !full(); });
@@ -46,7 +46,7 @@ void FrameStream::Fail(uint64_t sequence, int status_code, const std::string& me
   result.set_status_code(status_code);
   result.set_status_message(message);
   std::lock_guard<std::mutex> lock(mutex_);
-  arrived_[sequence] = Arrived{std::move(result), Clock::now()};
+  arrived_[sequence] = ArrivedResult{std::move(result), Clock::now()};
 }
 
 bool FrameStream::TryTake(uint64_t sequence, v1::RenderResult* result,
@@ -58,6 +58,11 @@ bool FrameStream::TryTake(uint64_t sequence, v1::RenderResult* result,
   if (arrival) *arrival = it->second.arrival;
   arrived_.erase(it);
   return true;
+}
+
+bool FrameStream::Arrived(uint64_t sequence) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return arrived_.count(sequence) > 0;
 }
 
 void FrameStream::Take(uint64_t sequence, v1::RenderResult* result, Clock::time_point* arrival) {
@@ -87,7 +92,7 @@ void FrameStream::FileResult(v1::RenderResult result) {
     // A frame already failed (timed out, stream broken) keeps its failure.
     if (in_flight_.erase(result.sequence()) == 0) return;
     const uint64_t sequence = result.sequence();
-    arrived_[sequence] = Arrived{std::move(result), Clock::now()};
+    arrived_[sequence] = ArrivedResult{std::move(result), Clock::now()};
   }
   changed_.notify_all();
 }
@@ -101,7 +106,7 @@ void FrameStream::FailInFlight(int status_code, const std::string& message) {
       result.set_sequence(sequence);
       result.set_status_code(status_code);
       result.set_status_message(message);
-      arrived_[sequence] = Arrived{std::move(result), now};
+      arrived_[sequence] = ArrivedResult{std::move(result), now};
     }
     in_flight_.clear();
   }
@@ -123,7 +128,7 @@ void FrameStream::ExpireTimedOut() {
     result.set_status_code(grpc::StatusCode::DEADLINE_EXCEEDED);
     result.set_status_message("no result within " +
                               std::to_string(options_.frame_timeout.count()) + " ms");
-    arrived_[it->first] = Arrived{std::move(result), now};
+    arrived_[it->first] = ArrivedResult{std::move(result), now};
     it = in_flight_.erase(it);
     expired = true;
   }
@@ -195,7 +200,7 @@ void FrameStream::SessionLoop() {
         result.set_sequence(request.sequence());
         result.set_status_code(grpc::StatusCode::UNAVAILABLE);
         result.set_status_message("render stream lost while stopping");
-        arrived_[request.sequence()] = Arrived{std::move(result), now};
+        arrived_[request.sequence()] = ArrivedResult{std::move(result), now};
       }
       queue_.clear();
       break;

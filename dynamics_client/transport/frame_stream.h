@@ -55,6 +55,8 @@ class FrameStream {
   // Moves the result of `sequence` into *result when it has arrived. *arrival is
   // when it did.
   bool TryTake(uint64_t sequence, v1::RenderResult* result, Clock::time_point* arrival);
+  // Whether the result of `sequence` is in (TryTake would succeed).
+  bool Arrived(uint64_t sequence) const;
   // Waits for the result of `sequence` (a frame that was sent or failed).
   void Take(uint64_t sequence, v1::RenderResult* result, Clock::time_point* arrival);
   // Frames queued or in flight.
@@ -63,7 +65,7 @@ class FrameStream {
   uint64_t reconnects() const;
 
  private:
-  struct Arrived {
+  struct ArrivedResult {
     v1::RenderResult result;
     Clock::time_point arrival;
   };
@@ -79,7 +81,7 @@ class FrameStream {
   std::deque<v1::RenderRequest> queue_;
   // Sent on the current stream, unanswered: sequence -> time sent.
   std::map<uint64_t, Clock::time_point> in_flight_;
-  std::map<uint64_t, Arrived> arrived_;
+  std::map<uint64_t, ArrivedResult> arrived_;
   uint64_t streams_opened_ = 0;
   bool stopping_ = false;
   std::unique_ptr<grpc::ClientContext> context_;  // of the open stream, for cancel
