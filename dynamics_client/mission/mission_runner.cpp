@@ -303,6 +303,11 @@ class VehicleRunner {
           break;
         }
         const bool late = pacer.IsLate(front.t_s, track.deadline_s, arrival);
+        if (result.sensor_case() == v1::RenderResult::SENSOR_NOT_SET) {
+          // A failed frame carries no sensor message: give it the sensor's kind and
+          // the frame's time, so its log row is where it belongs.
+          StampFailedFrame(*track.config, front.t_s, &result);
+        }
         if (result.status_code() != 0) {
           ++run->frames_failed;
           if (run->first_error.empty()) {
@@ -401,6 +406,23 @@ class VehicleRunner {
         result->mutable_side_scan()->set_t_s(t_s);
         break;
       case v1::RenderResult::kMultibeam:
+        result->mutable_multibeam()->set_t_s(t_s);
+        break;
+      default:
+        break;
+    }
+  }
+
+  static void StampFailedFrame(const v1::SensorConfig& config, double t_s,
+                               v1::RenderResult* result) {
+    switch (config.spec_case()) {
+      case v1::SensorConfig::kEchoSounder:
+        result->mutable_echo_sounder()->set_t_s(t_s);
+        break;
+      case v1::SensorConfig::kSideScan:
+        result->mutable_side_scan()->set_t_s(t_s);
+        break;
+      case v1::SensorConfig::kMultibeam:
         result->mutable_multibeam()->set_t_s(t_s);
         break;
       default:

@@ -27,7 +27,10 @@ diff -r "$work/remote" "$work/embedded"
 echo "run: remote and embedded outputs identical ($(wc -l <"$work/remote/trajectory.csv") trajectory lines)"
 
 expected="t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,u_mps,v_mps,w_mps,p_radps,q_radps,r_radps"
-[ "$(head -n1 "$work/remote/trajectory.csv")" = "$expected" ] || { echo "bad trajectory header"; exit 1; }
+# The foundation's columns lead; actuator states follow.
+case "$(head -n1 "$work/remote/trajectory.csv")" in "$expected",*) ;; *) echo "bad trajectory header"; exit 1;; esac
+for f in run.json summary.json; do [ -s "$work/remote/$f" ] || { echo "missing $f"; exit 1; }; done
+grep -q '"seeds"' "$work/remote/run.json" || { echo "run.json lacks seeds"; exit 1; }
 rows=$(tail -n +2 "$work/remote/sensors/downward.csv" | wc -l)
 [ "$rows" -eq 301 ] || { echo "expected 301 echo-sounder rows (60 s at 5 Hz), got $rows"; exit 1; }
 failed=$(tail -n +2 "$work/remote/sensors/downward.csv" | awk -F, '$3 != 0' | wc -l)
@@ -58,7 +61,7 @@ grep -q '"point_ned_m"' "$work/remote_mbes.json" || { echo "mbes JSON lacks poin
 
 "$dynamics_client" run --vehicle "$source_dir/dynamics_client/vehicles/uris.yaml" --duration 3 \
   --thrust motor0=500,motor1=500 --server "127.0.0.1:$port" --out "$work/openloop"
-[ "$(head -n1 "$work/openloop/trajectory.csv")" = "$expected" ] || { echo "bad open-loop header"; exit 1; }
+case "$(head -n1 "$work/openloop/trajectory.csv")" in "$expected",*) ;; *) echo "bad open-loop header"; exit 1;; esac
 
 # Bad input on the command line: a clear message and exit code 2, server still up.
 if "$dynamics_client" render --scene "$source_dir/terrains/flat_30m.asc" --pose "1,2,3" \

@@ -54,7 +54,7 @@ std::string ErrorOf(const google::protobuf::RepeatedPtrField<v1::FaultEvent>& ev
 struct Recorded {
   std::vector<std::vector<double>> starts, ends;
 };
-Recorded Run(FaultSchedule* schedule, double dt_s, int steps) {
+Recorded StepThrough(FaultSchedule* schedule, double dt_s, int steps) {
   Recorded recorded;
   recorded.starts.resize(schedule->faults().size());
   recorded.ends.resize(schedule->faults().size());
@@ -82,7 +82,7 @@ TEST(FaultScheduleTest, FiresAtItsTimeAndEndsAtEndS) {
   EXPECT_EQ(schedule.faults()[0].target_index, 1u);
   EXPECT_EQ(schedule.faults()[1].vehicle_index, 1u);
 
-  const Recorded recorded = Run(&schedule, 0.01, 4000);  // 0 .. 40 s
+  const Recorded recorded = StepThrough(&schedule, 0.01, 4000);  // 0 .. 40 s
   EXPECT_EQ(recorded.starts[0], std::vector<double>{12.5});
   EXPECT_EQ(recorded.ends[0], std::vector<double>{20.0});
   EXPECT_EQ(recorded.starts[1], std::vector<double>{3.0});

@@ -8,13 +8,15 @@
 #include <sstream>
 
 #include "proto/message_file.h"
+#include "proto/proto_conversions.h"
 
 namespace bathyray {
 namespace {
 
 const std::string kSource = BATHYRAY_SOURCE_DIR;
-// URIS's four thrusters, one command column each.
-constexpr size_t kUrisActuatorColumns = 4;
+// URIS's four thrusters (command, rpm, thrust each), then the current's north and
+// east components and the submerged fraction.
+constexpr size_t kUrisActuatorColumns = 4 * 3 + 3;
 
 std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
   std::ifstream in(path);
@@ -35,7 +37,7 @@ RunSetup SurgeOverFlatSeabed() {
   RunSetup setup = MakeOpenLoopRun(kSource + "/dynamics_client/vehicles/uris.yaml", 10.0,
                                    {{"motor0", 1000}, {"motor1", 1000}},
                                    kSource + "/terrains/flat_30m.asc");
-  setup.scenario.mutable_initial_pose_ned()->mutable_position_m()->set_x(100.0);
+  setup.vehicles[0].initial_pose_ned.mutable_position_m()->set_x(100.0);
   setup.scenario.set_trajectory_rate_hz(10.0);
   setup.vehicles[0].sensors[0].set_rate_hz(10.0);
   return setup;
@@ -105,6 +107,181 @@ TEST(MissionRunnerTest, UnreachableServerFailsClearly) {
               std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace bathyray
+
+namespace bathyray {
+namespace {
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The status column (2) of the echo-sounder rows whose t_s (column 0) is in [from, to).
+std::vector<std::string> EchoStatuses(const std::vector<std::vector<std::string>>& rows,
+                                      double from_s, double to_s) {
+  std::vector<std::string> statuses;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const double t_s = std::stod(rows[i][0]);
+    if (t_s >= from_s - 1e-9 && t_s < to_s - 1e-9) statuses.push_back(rows[i][2]);
+  }
+  return statuses;
+}
+
+TEST(MissionRunnerFaultsTest, ScheduledFaultsFireAtTheirTimesAndTheRunCompletes) {
+  RunSetup setup = MakeOpenLoopRun(kSource + "/dynamics_client/vehicles/uris.yaml", 6.0,
+                                   {{"motor0", 1000}, {"motor1", 1000}},
+                                   kSource + "/terrains/flat_30m.asc");
+  setup.scenario.set_trajectory_rate_hz(10.0);
+  setup.vehicles[0].sensors[0].set_rate_hz(10.0);
+  auto add = [&](double start_s, double end_s) {
+    v1::FaultEvent* event = setup.scenario.add_faults();
+    event->set_start_s(start_s);
+    event->set_end_s(end_s);
+    return event;
+  };
+  v1::FaultEvent* thruster = add(2.0, 0.0);
+  thruster->mutable_thruster_fault()->set_thruster("motor0");
+  thruster->mutable_thruster_fault()->set_efficiency(0.0);
+  v1::FaultEvent* dropout = add(1.0, 2.0);
+  dropout->mutable_sensor_fault()->set_sensor("downward");
+  dropout->mutable_sensor_fault()->set_kind(v1::SENSOR_FAULT_DROPOUT);
+  add(3.0, 4.0)->mutable_render_server_loss();
+  ValidateRunSetup(setup, "test");
+
+  const std::string out = ::testing::TempDir() + "mission_runner_faults";
+  std::filesystem::remove_all(out);
+  auto connection = RenderConnection::Open("");
+  const RunSummary summary = RunMission(setup, *connection, out);
+  WriteRunJson(setup, summary, out + "/run.json");
+
+  // Three starts, two ends (the thruster failure lasts to the end), at their times.
+  ASSERT_EQ(summary.faults.size(), 5u);
+  EXPECT_EQ(summary.faults[0].t_s, 1.0);
+  EXPECT_TRUE(summary.faults[0].started);
+  EXPECT_EQ(summary.faults[1].t_s, 2.0);
+  EXPECT_FALSE(summary.faults[1].started);  // dropout ends before the thruster starts
+  EXPECT_EQ(summary.faults[2].t_s, 2.0);
+  EXPECT_TRUE(summary.faults[2].started);
+  EXPECT_EQ(summary.faults[3].t_s, 3.0);
+  EXPECT_EQ(summary.faults[4].t_s, 4.0);
+  EXPECT_EQ(summary.steps, 600u);
+
+  const auto echo = ReadCsv(out + "/sensors/downward.csv");
+  ASSERT_EQ(echo.size(), 62u);
+  for (const std::string& status : EchoStatuses(echo, 0.0, 1.0)) EXPECT_EQ(status, "0");
+  for (const std::string& status : EchoStatuses(echo, 1.0, 2.0)) EXPECT_EQ(status, "14");
+  for (const std::string& status : EchoStatuses(echo, 2.0, 3.0)) EXPECT_EQ(status, "0");
+  for (const std::string& status : EchoStatuses(echo, 3.0, 4.0)) EXPECT_EQ(status, "14");
+  for (const std::string& status : EchoStatuses(echo, 4.0, 6.1)) EXPECT_EQ(status, "0");
+  EXPECT_EQ(summary.frames_failed, 20u);
+  EXPECT_EQ(summary.frames_ok, 41u);
+
+  // Symmetric thrust: no yaw rate until motor0 fails at 2 s, then URIS turns.
+  const auto trajectory = ReadCsv(out + "/trajectory.csv");
+  for (size_t i = 1; i < trajectory.size(); ++i) {
+    const double t_s = std::stod(trajectory[i][0]);
+    const double r_radps = std::stod(trajectory[i][12]);
+    if (t_s <= 2.0) {
+      EXPECT_EQ(r_radps, 0.0) << "t = " << t_s;
+    } else if (t_s >= 3.0) {
+      EXPECT_GT(std::abs(r_radps), 1e-3) << "t = " << t_s;
+    }
+  }
+  const std::string run_json = ReadAll(out + "/run.json");
+  EXPECT_NE(run_json.find("\"render_server_loss\""), std::string::npos);
+  EXPECT_NE(run_json.find("\"faults\""), std::string::npos);
+  EXPECT_NE(run_json.find("\"seeds\""), std::string::npos);
+}
+
+TEST(MissionRunnerSensorsTest, InternalSensorsSampleAtTheirRatesAndTheDvlLocksOnTheSeabed) {
+  RunSetup setup = MakeOpenLoopRun(kSource + "/dynamics_client/vehicles/uris.yaml", 2.0,
+                                   {{"motor0", 600}, {"motor1", 600}},
+                                   kSource + "/terrains/flat_30m.asc");
+  setup.scenario.set_seed(7);
+  auto& sensors = setup.vehicles[0].sensors;
+  v1::SensorConfig dvl;
+  dvl.set_name("dvl");
+  dvl.set_rate_hz(5.0);
+  dvl.mutable_dvl()->set_beam_angle_rad(0.5235987755982988);  // 30 deg Janus beams
+  dvl.mutable_dvl()->set_max_altitude_m(60.0);
+  dvl.mutable_dvl()->set_beam_half_angle_rad(0.01);
+  *dvl.mutable_dvl()->mutable_mount_body() = MakePoseProto({0.0, 0.0, 0.0}, RollPitchYaw{});
+  sensors.push_back(dvl);
+  v1::SensorConfig depth;
+  depth.set_name("depth");
+  depth.set_rate_hz(10.0);
+  *depth.mutable_pressure_depth()->mutable_mount_body() =
+      MakePoseProto({0.0, 0.0, 0.0}, RollPitchYaw{});
+  sensors.push_back(depth);
+  ValidateRunSetup(setup, "test");
+
+  const std::string out = ::testing::TempDir() + "mission_runner_internal";
+  std::filesystem::remove_all(out);
+  auto connection = RenderConnection::Open("");
+  const RunSummary summary = RunMission(setup, *connection, out);
+  EXPECT_EQ(summary.frames_failed, 0u) << summary.first_error;
+
+  const auto dvl_rows = ReadCsv(out + "/sensors/dvl.csv");
+  ASSERT_EQ(dvl_rows.size(), 12u);  // header + 0, 0.2, ..., 2 s
+  ASSERT_EQ(dvl_rows[0][6], "altitude_m");
+  for (size_t i = 1; i < dvl_rows.size(); ++i) {
+    EXPECT_EQ(dvl_rows[i][1], "1") << "row " << i;  // valid
+    EXPECT_EQ(dvl_rows[i][2], "1") << "row " << i;  // bottom lock
+    // 5 m deep over the 30 m seabed (the beams' cones and range bins cost a little).
+    EXPECT_NEAR(std::stod(dvl_rows[i][6]), 25.0, 0.3) << "row " << i;
+  }
+  const auto depth_rows = ReadCsv(out + "/sensors/depth.csv");
+  ASSERT_EQ(depth_rows.size(), 22u);
+  for (size_t i = 1; i < depth_rows.size(); ++i) {
+    EXPECT_NEAR(std::stod(depth_rows[i][2]), 5.0, 0.05) << "row " << i;
+  }
+  ASSERT_EQ(summary.vehicles[0].sensors.size(), 3u);
+  EXPECT_EQ(summary.vehicles[0].sensors[1].kind, "dvl");
+  EXPECT_EQ(summary.vehicles[0].sensors[1].frames, 11u);
+  EXPECT_EQ(summary.vehicles[0].sensors[1].returns, 11u);
+
+  // Same scenario, same seed: the same bytes, internal sensors included.
+  const std::string again = ::testing::TempDir() + "mission_runner_internal_again";
+  std::filesystem::remove_all(again);
+  RunMission(setup, *connection, again);
+  for (const char* file : {"/trajectory.csv", "/sensors/dvl.csv", "/sensors/depth.csv"}) {
+    EXPECT_EQ(ReadFileBytes(out + file), ReadFileBytes(again + file)) << file;
+  }
+}
+
+TEST(MissionRunnerVehiclesTest, TwoVehiclesFlyTheirOwnCommandsIntoTheirOwnFolders) {
+  const std::string path = ::testing::TempDir() + "two_uris.yaml";
+  std::ofstream(path) << "duration_s: 3\nscene_file: " << kSource << "/terrains/flat_30m.asc\n"
+                      << "vehicles:\n"
+                      << "  - name: left\n    vehicle_file: " << kSource
+                      << "/dynamics_client/vehicles/uris.yaml\n"
+                      << "    commands: [{start_s: 0, thruster_rpm: {motor0: 800, motor1: 800}}]\n"
+                      << "  - name: right\n    vehicle_file: " << kSource
+                      << "/dynamics_client/vehicles/uris.yaml\n"
+                      << "    initial_pose_ned: {position_m: {x: 50, y: 100, z: 8}, orientation: {w: 1}}\n";
+  const RunSetup setup = LoadScenarioRun(path);
+  const std::string out = ::testing::TempDir() + "mission_runner_two";
+  std::filesystem::remove_all(out);
+  auto connection = RenderConnection::Open("");
+  const RunSummary summary = RunMission(setup, *connection, out);
+  ASSERT_EQ(summary.vehicles.size(), 2u);
+  EXPECT_GT(summary.vehicles[0].distance_m, 0.5);   // surging
+  EXPECT_LT(summary.vehicles[1].distance_m, 0.05);  // no command: it stays put
+  const auto left = ReadCsv(out + "/vehicles/left/trajectory.csv");
+  const auto right = ReadCsv(out + "/vehicles/right/trajectory.csv");
+  ASSERT_GT(left.size(), 2u);
+  ASSERT_GT(right.size(), 2u);
+  EXPECT_EQ(right[1][3], "8");
+  // Each vehicle's echo-sounder sees the seabed from its own depth.
+  const auto right_echo = ReadCsv(out + "/vehicles/right/sensors/downward.csv");
+  ASSERT_GT(right_echo.size(), 1u);
+  EXPECT_NEAR(std::stod(right_echo[1][4]), 30.0 - 8.0 - 0.175, 0.1);
 }
 
 }  // namespace
