@@ -5,3 +5,26 @@ target_link_libraries(echo_sounder_bench PRIVATE bathyray::render_server benchma
 
 add_executable(sonar_bench sonar_bench.cpp)
 target_link_libraries(sonar_bench PRIVATE bathyray::render_server benchmark::benchmark)
+
+add_executable(internal_sensors_bench internal_sensors_bench.cpp)
+target_link_libraries(internal_sensors_bench PRIVATE bathyray::dynamics_client benchmark::benchmark)
+
+add_executable(dynamics_bench dynamics_bench.cpp)
+target_link_libraries(dynamics_bench PRIVATE bathyray::dynamics_client bathyray::render_server
+  benchmark::benchmark bathyray::warnings)
+target_compile_definitions(dynamics_bench PRIVATE BATHYRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(camera_bench camera_bench.cpp)
+target_link_libraries(camera_bench PRIVATE bathyray::render_server opencv_core)
+
+# The benchmark suite (scripts/bench.sh): the same workloads and rays in three binaries,
+# bench_suite.h. CGAL stays in its own translation unit.
+add_executable(acoustic_suite_bench acoustic_suite_bench.cpp)
+target_link_libraries(acoustic_suite_bench PRIVATE bathyray::render_server benchmark::benchmark
+  bathyray::warnings)
+add_executable(cgal_baseline_bench cgal_baseline_bench.cpp)
+target_link_libraries(cgal_baseline_bench PRIVATE bathyray::render_server CGAL::CGAL
+  benchmark::benchmark bathyray::warnings)
+add_executable(raster_baseline_bench raster_baseline_bench.cpp)
+target_link_libraries(raster_baseline_bench PRIVATE bathyray::render_server PkgConfig::OSMESA
+  benchmark::benchmark bathyray::warnings)

@@ -1,5 +1,5 @@
 // The affine thruster model (NEPTUNE eq. 4): the thruster responds instantly to its
-// commanded propeller speed n (rpm):
+// propeller speed n (rpm):
 //   T = C_T |n| n along direction_body,   Q = C_Q |n| n about torque_axis_body,
 // with the forward coefficients for n >= 0 and the backward ones for n < 0.
 // The wrench is the generalised force (surge, sway, heave, roll, pitch, yaw) in N and
@@ -15,13 +15,26 @@
 
 namespace bathyray {
 
-// The wrench of one thruster at rpm, which is saturated to [-max_rpm, max_rpm] when
-// max_rpm > 0. Throws std::invalid_argument if rpm is not finite.
+// T (N) and Q (N m) at n_rpm (not saturated here).
+double AffineThrust(const ThrusterModel& thruster, double n_rpm);
+double AffineTorque(const ThrusterModel& thruster, double n_rpm);
+
+// The inverse of AffineThrust: the speed (rpm) giving thrust_n, saturated to max_rpm;
+// 0 for a thrust the thruster cannot give (negative with a zero backward coefficient).
+double AffineRpmForThrust(const ThrusterModel& thruster, double thrust_n);
+
+// [T d; r x (T d) + Q axis] for a thrust along direction_body and a torque about
+// torque_axis_body.
+Vector6d ThrusterWrenchFromThrust(const ThrusterModel& thruster, double thrust_n,
+                                  double torque_nm);
+
+// The wrench of one affine thruster at rpm, which is saturated to [-max_rpm, max_rpm]
+// when max_rpm > 0. Throws std::invalid_argument if rpm is not finite.
 Vector6d ThrusterWrench(const ThrusterModel& thruster, double rpm);
 
-// The sum over model.thrusters; rpm[i] commands model.thrusters[i].
-// Throws std::invalid_argument if rpm.size() != model.thrusters.size() or an rpm is
-// not finite.
+// The sum over model.thrusters, each taken as affine; rpm[i] commands
+// model.thrusters[i]. Throws std::invalid_argument if rpm.size() !=
+// model.thrusters.size() or an rpm is not finite.
 Vector6d TotalThrusterWrench(const VehicleModel& model, std::span<const double> rpm);
 
 }  // namespace bathyray

@@ -40,6 +40,22 @@ Vector6d Damping(const VehicleModel& model, const Vector6d& nu_B);
 // R_WB must be a rotation matrix.
 Vector6d Restoring(const VehicleModel& model, const Eigen::Matrix3d& R_WB);
 
+// The same with the buoyancy given (the plant reduces it at the surface), N.
+Vector6d Restoring(const VehicleModel& model, const Eigen::Matrix3d& R_WB, double buoyancy_n);
+
+// C_A(nu_r) nu_r with Fossen's remus100.py simplification when
+// model.hull.drop_munk_moments: the terms of C_A's pitch row in u and p and of its yaw
+// row in u and v are zeroed (CA[4][0], CA[4][3], CA[5][0], CA[5][1]).
+Vector6d CoriolisAddedMassRelative(const VehicleModel& model, const Vector6d& nu_r_B);
+
+// The water-relative hydrodynamic generalised force on the left of the equation,
+//   C_A(nu_r) nu_r + D(nu_r) nu_r - tau_hull(nu_r),
+// with D the file's damping plus the hull's linear damping (its surge, sway and yaw
+// terms times exp(-speed_decay |v_r|)) and tau_hull the hull's axial drag, lift and
+// cross-flow drag (hull.h) at water density rho.
+Vector6d HydrodynamicForce(const VehicleModel& model, const Vector6d& nu_r_B,
+                           double water_density_kgpm3);
+
 // nu' (m/s^2, rad/s^2 in B) = M^-1 (tau - C(nu) nu - D(nu) nu - g(eta)), with tau_B
 // the applied generalised force (thrusters, N and N m in B about O). state.q_WB is
 // normalised here, so a slightly non-unit quaternion (an RK4 stage) is fine.

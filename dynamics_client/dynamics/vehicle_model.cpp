@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -10,6 +11,10 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+
+#include "dynamics_client/dynamics/invalid_argument.h"
+#include "dynamics_client/dynamics/skew.h"
+#include "dynamics_client/environment/environment_model.h"
 
 namespace bathyray {
 namespace {
@@ -20,10 +25,7 @@ constexpr double kSymmetryTolerance = 1e-9;
 
 template <typename... Parts>
 [[noreturn]] void Fail(const Parts&... parts) {
-  std::ostringstream os;
-  os.precision(10);
-  (os << ... << parts);
-  throw std::invalid_argument(os.str());
+  ThrowInvalidArgument(parts...);
 }
 
 std::string Format(const Eigen::Vector3d& v) {
@@ -41,12 +43,14 @@ void RequireFinite(double value, std::string_view field) {
   if (!std::isfinite(value)) Fail(field, " must be finite, got ", value);
 }
 
-Eigen::Matrix3d Skew(const Eigen::Vector3d& r) {
-  Eigen::Matrix3d S;
-  S << 0.0, -r.z(), r.y(),
-       r.z(), 0.0, -r.x(),
-       -r.y(), r.x(), 0.0;
-  return S;
+void RequirePositive(double value, const std::string& field) {
+  if (!(value > 0.0) || !std::isfinite(value)) Fail(field, " must be finite and > 0, got ", value);
+}
+
+void RequireNonNegative(double value, const std::string& field) {
+  if (!(value >= 0.0) || !std::isfinite(value)) {
+    Fail(field, " must be finite and >= 0, got ", value);
+  }
 }
 
 template <typename Matrix>
@@ -118,6 +122,173 @@ Eigen::Vector3d ReadUnitVector(const v1::Vector3& v, const std::string& field) {
   return u.normalized();
 }
 
+void ReadThrusterDynamics(const v1::ThrusterSpec& spec, const std::string& path,
+                          ThrusterModel* t) {
+  switch (spec.model_case()) {
+    case v1::ThrusterSpec::kBilinear: {
+      t->kind = ThrusterKind::kBilinear;
+      const auto& b = spec.bilinear();
+      const std::string p = path + ".bilinear.";
+      t->bilinear.speed_coeff_forward_n_per_rpm_mps = b.speed_coeff_forward_n_per_rpm_mps();
+      t->bilinear.speed_coeff_backward_n_per_rpm_mps = b.speed_coeff_backward_n_per_rpm_mps();
+      t->bilinear.torque_speed_coeff_forward_nm_per_rpm_mps =
+          b.torque_speed_coeff_forward_nm_per_rpm_mps();
+      t->bilinear.torque_speed_coeff_backward_nm_per_rpm_mps =
+          b.torque_speed_coeff_backward_nm_per_rpm_mps();
+      RequireFinite(b.speed_coeff_forward_n_per_rpm_mps(), p + "speed_coeff_forward_n_per_rpm_mps");
+      RequireFinite(b.speed_coeff_backward_n_per_rpm_mps(),
+                    p + "speed_coeff_backward_n_per_rpm_mps");
+      RequireFinite(b.torque_speed_coeff_forward_nm_per_rpm_mps(),
+                    p + "torque_speed_coeff_forward_nm_per_rpm_mps");
+      RequireFinite(b.torque_speed_coeff_backward_nm_per_rpm_mps(),
+                    p + "torque_speed_coeff_backward_nm_per_rpm_mps");
+      break;
+    }
+    case v1::ThrusterSpec::kDynamicModel1: {
+      t->kind = ThrusterKind::kDynamicModel1;
+      const auto& m = spec.dynamic_model1();
+      const std::string p = path + ".dynamic_model1.";
+      RequirePositive(m.alpha_per_rad(), p + "alpha_per_rad");
+      RequirePositive(m.beta_per_kgm2(), p + "beta_per_kgm2");
+      RequireNonNegative(m.max_torque_nm(), p + "max_torque_nm");
+      t->model1 = {m.alpha_per_rad(), m.beta_per_kgm2(), m.max_torque_nm()};
+      break;
+    }
+    case v1::ThrusterSpec::kAxialFlow: {
+      t->kind = ThrusterKind::kAxialFlow;
+      const auto& a = spec.axial_flow();
+      const std::string p = path + ".axial_flow.";
+      AxialFlowParams& q = t->axial_flow;
+      q.speed_commanded = a.speed_commanded();
+      if (!q.speed_commanded) {
+        if (!(a.k1_per_s() <= 0.0) || !std::isfinite(a.k1_per_s())) {
+          Fail(p, "k1_per_s must be finite and <= 0, got ", a.k1_per_s());
+        }
+        RequirePositive(a.k2_radps2_per_v(), p + "k2_radps2_per_v");
+        RequirePositive(a.ka_per_kgm2(), p + "ka_per_kgm2");
+        RequireNonNegative(a.max_voltage_v(), p + "max_voltage_v");
+      }
+      RequirePositive(a.gamma_per_kg(), p + "gamma_per_kg");
+      RequirePositive(a.delta_kg_per_m(), p + "delta_kg_per_m");
+      RequirePositive(a.blade_radius_m(), p + "blade_radius_m");
+      if (!(a.pitch_angle_rad() > 0.0 && a.pitch_angle_rad() < 0.5 * std::numbers::pi)) {
+        Fail(p, "pitch_angle_rad must be in (0, pi/2), got ", a.pitch_angle_rad());
+      }
+      RequirePositive(a.duct_area_m2(), p + "duct_area_m2");
+      RequirePositive(a.lift_coeff_max(), p + "lift_coeff_max");
+      RequireNonNegative(a.drag_coeff_max(), p + "drag_coeff_max");
+      q.k1_per_s = a.k1_per_s();
+      q.k2_radps2_per_v = a.k2_radps2_per_v();
+      q.ka_per_kgm2 = a.ka_per_kgm2();
+      q.gamma_per_kg = a.gamma_per_kg();
+      q.delta_kg_per_m = a.delta_kg_per_m();
+      q.blade_radius_m = a.blade_radius_m();
+      q.pitch_angle_rad = a.pitch_angle_rad();
+      q.duct_area_m2 = a.duct_area_m2();
+      q.lift_coeff_max = a.lift_coeff_max();
+      q.drag_coeff_max = a.drag_coeff_max();
+      q.max_voltage_v = a.max_voltage_v();
+      break;
+    }
+    case v1::ThrusterSpec::kLookupTable: {
+      t->kind = ThrusterKind::kLookupTable;
+      const auto& l = spec.lookup_table();
+      const std::string p = path + ".lookup_table.";
+      if (l.command_size() < 2) Fail(p, "command must have at least 2 values, got ", l.command_size());
+      if (l.thrust_n_size() != l.command_size()) {
+        Fail(p, "thrust_n must have as many values as command (", l.command_size(), "), got ",
+             l.thrust_n_size());
+      }
+      if (l.torque_nm_size() != 0 && l.torque_nm_size() != l.command_size()) {
+        Fail(p, "torque_nm must be empty or have as many values as command (", l.command_size(),
+             "), got ", l.torque_nm_size());
+      }
+      for (int i = 0; i < l.command_size(); ++i) {
+        if (!std::isfinite(l.command(i))) Fail(p, "command[", i, "] must be finite, got ", l.command(i));
+        if (!std::isfinite(l.thrust_n(i))) {
+          Fail(p, "thrust_n[", i, "] must be finite, got ", l.thrust_n(i));
+        }
+        if (l.torque_nm_size() != 0 && !std::isfinite(l.torque_nm(i))) {
+          Fail(p, "torque_nm[", i, "] must be finite, got ", l.torque_nm(i));
+        }
+        if (i > 0 && !(l.command(i) > l.command(i - 1))) {
+          Fail(p, "command must be strictly increasing, got command[", i, "] = ", l.command(i),
+               " after ", l.command(i - 1));
+        }
+      }
+      t->lookup_table.command.assign(l.command().begin(), l.command().end());
+      t->lookup_table.thrust_n.assign(l.thrust_n().begin(), l.thrust_n().end());
+      t->lookup_table.torque_nm.assign(l.torque_nm().begin(), l.torque_nm().end());
+      if (l.torque_nm_size() != 0 && t->torque_axis_body == Eigen::Vector3d::Zero()) {
+        Fail(path, ".torque_axis_body must be a unit vector (lookup_table.torque_nm is given), "
+             "got (0, 0, 0)");
+      }
+      break;
+    }
+    case v1::ThrusterSpec::MODEL_NOT_SET:
+      t->kind = ThrusterKind::kAffine;
+      break;
+  }
+  if (spec.has_dc_motor()) {
+    const std::string p = path + ".dc_motor.";
+    if (t->kind == ThrusterKind::kDynamicModel1 ||
+        (t->kind == ThrusterKind::kAxialFlow && !t->axial_flow.speed_commanded)) {
+      Fail(path, ".dc_motor cannot drive ",
+           t->kind == ThrusterKind::kDynamicModel1 ? "dynamic_model1" : "a model-2 axial_flow",
+           " (it has its own motor equation)");
+    }
+    const auto& m = spec.dc_motor();
+    RequirePositive(m.inertia_kgm2(), p + "inertia_kgm2");
+    RequireNonNegative(m.damping_nms_per_rad(), p + "damping_nms_per_rad");
+    RequirePositive(m.inductance_h(), p + "inductance_h");
+    RequirePositive(m.resistance_ohm(), p + "resistance_ohm");
+    RequirePositive(m.emf_constant_vs_per_rad(), p + "emf_constant_vs_per_rad");
+    RequireNonNegative(m.load_torque_coeff_nm_per_rpm2(), p + "load_torque_coeff_nm_per_rpm2");
+    RequireNonNegative(m.max_voltage_v(), p + "max_voltage_v");
+    t->has_dc_motor = true;
+    t->dc_motor = {m.inertia_kgm2(),  m.damping_nms_per_rad(),     m.inductance_h(),
+                   m.resistance_ohm(), m.emf_constant_vs_per_rad(), m.load_torque_coeff_nm_per_rpm2(),
+                   m.max_voltage_v()};
+  }
+  RequireNonNegative(spec.speed_time_constant_s(), path + ".speed_time_constant_s");
+  t->speed_time_constant_s = spec.speed_time_constant_s();
+  if (t->speed_time_constant_s > 0.0 &&
+      (t->has_dc_motor || t->kind == ThrusterKind::kDynamicModel1 ||
+       (t->kind == ThrusterKind::kAxialFlow && !t->axial_flow.speed_commanded))) {
+    Fail(path, ".speed_time_constant_s must be 0 for a thruster with its own motor dynamics, got ",
+         t->speed_time_constant_s);
+  }
+}
+
+FinModel ReadFin(const v1::FinSpec& spec, const std::string& path) {
+  FinModel f;
+  f.name = spec.name();
+  if (f.name.empty()) Fail(path, ".name must not be empty");
+  f.position_body_m = ReadVector(spec.position_body_m(), path + ".position_body_m");
+  f.lift_direction_body = ReadUnitVector(spec.lift_direction_body(), path + ".lift_direction_body");
+  if (std::abs(f.lift_direction_body.x()) > 1e-6) {
+    Fail(path, ".lift_direction_body must be perpendicular to body x, got ",
+         Format(f.lift_direction_body));
+  }
+  RequirePositive(spec.area_m2(), path + ".area_m2");
+  RequirePositive(spec.lift_slope_per_rad(), path + ".lift_slope_per_rad");
+  RequireNonNegative(spec.stall_angle_rad(), path + ".stall_angle_rad");
+  RequirePositive(spec.max_angle_rad(), path + ".max_angle_rad");
+  RequireNonNegative(spec.max_rate_radps(), path + ".max_rate_radps");
+  RequireNonNegative(spec.time_constant_s(), path + ".time_constant_s");
+  if (spec.time_constant_s() == 0.0 && spec.max_rate_radps() != 0.0) {
+    Fail(path, ".max_rate_radps must be 0 when time_constant_s is 0 (instant fin), got ",
+         spec.max_rate_radps());
+  }
+  f.area_m2 = spec.area_m2();
+  f.lift_slope_per_rad = spec.lift_slope_per_rad();
+  f.stall_angle_rad = spec.stall_angle_rad();
+  f.max_angle_rad = spec.max_angle_rad();
+  f.max_rate_radps = spec.max_rate_radps();
+  f.time_constant_s = spec.time_constant_s();
+  return f;
+}
+
 ThrusterModel ReadThruster(const v1::ThrusterSpec& spec, const std::string& path) {
   ThrusterModel t;
   t.name = spec.name();
@@ -162,7 +333,26 @@ ThrusterModel ReadThruster(const v1::ThrusterSpec& spec, const std::string& path
   if (!(t.max_rpm >= 0.0) || !std::isfinite(t.max_rpm)) {
     Fail(path, ".max_rpm must be finite and >= 0 (0 = unlimited), got ", t.max_rpm);
   }
+  ReadThrusterDynamics(spec, path, &t);
   return t;
+}
+
+// Reads each element of a repeated field with read(element, "list[i]") and rejects
+// duplicate names.
+template <typename Spec, typename Reader, typename Model>
+void ReadNamedList(const google::protobuf::RepeatedPtrField<Spec>& specs, const char* list,
+                   Reader read, std::vector<Model>* out) {
+  std::unordered_map<std::string, int> index_by_name;
+  out->reserve(static_cast<std::size_t>(specs.size()));
+  for (int i = 0; i < specs.size(); ++i) {
+    const std::string path = std::string(list) + "[" + std::to_string(i) + "]";
+    Model element = read(specs.Get(i), path);
+    const auto [it, inserted] = index_by_name.emplace(element.name, i);
+    if (!inserted) {
+      Fail(path, ".name \"", element.name, "\" duplicates ", list, "[", it->second, "].name");
+    }
+    out->push_back(std::move(element));
+  }
 }
 
 }  // namespace
@@ -172,22 +362,74 @@ VehicleModel MakeVehicleModel(const v1::VehicleSpec& spec) {
   model.name = spec.name();
   if (model.name.empty()) Fail("name must not be empty");
 
-  model.mass_kg = spec.mass_kg();
-  if (!(model.mass_kg > 0.0) || !std::isfinite(model.mass_kg)) {
-    Fail("mass_kg must be finite and > 0, got ", model.mass_kg);
-  }
-  model.inertia_kgm2 = ReadInertia(spec);
-
-  model.weight_n = spec.weight_n();
-  if (!(model.weight_n > 0.0) || !std::isfinite(model.weight_n)) {
-    Fail("weight_n must be finite and > 0, got ", model.weight_n);
-  }
-  model.buoyancy_n = spec.buoyancy_n();
-  if (!(model.buoyancy_n >= 0.0) || !std::isfinite(model.buoyancy_n)) {
-    Fail("buoyancy_n must be finite and >= 0, got ", model.buoyancy_n);
-  }
   model.r_bg_body_m = ReadVector(spec.center_of_gravity_body_m(), "center_of_gravity_body_m");
   model.r_bb_body_m = ReadVector(spec.center_of_buoyancy_body_m(), "center_of_buoyancy_body_m");
+  model.kinematic_only = spec.kinematic_only();
+  const bool spheroid = spec.has_hull() && spec.hull().spheroid_mass_properties();
+  Matrix6d spheroid_added_mass = Matrix6d::Zero();
+  if (spec.has_hull()) {
+    const v1::HullSpec& h = spec.hull();
+    model.has_hull = true;
+    RequirePositive(h.length_m(), "hull.length_m");
+    RequirePositive(h.diameter_m(), "hull.diameter_m");
+    if (!(h.length_m() > h.diameter_m())) {
+      Fail("hull.length_m must be > hull.diameter_m (a slender hull), got ", h.length_m(),
+           " and ", h.diameter_m());
+    }
+    model.hull.length_m = h.length_m();
+    model.hull.diameter_m = h.diameter_m();
+    RequireNonNegative(h.axial_drag_coefficient(), "hull.axial_drag_coefficient");
+    model.hull.axial_drag_coefficient = h.axial_drag_coefficient();
+    if (h.axial_drag_coefficient() > 0.0) {
+      RequirePositive(h.lift_area_ratio(), "hull.lift_area_ratio");
+      RequirePositive(h.oswald_efficiency(), "hull.oswald_efficiency");
+    }
+    model.hull.lift_area_ratio = h.lift_area_ratio();
+    model.hull.oswald_efficiency = h.oswald_efficiency();
+    model.hull.cross_flow_drag = h.cross_flow_drag();
+    model.hull.cross_flow_coefficient = HoernerCrossFlowCoefficient(h.diameter_m(), h.diameter_m());
+    model.hull.drop_munk_moments = h.drop_munk_moments();
+    RequireNonNegative(h.roll_added_inertia_ratio(), "hull.roll_added_inertia_ratio");
+    if (spheroid) {
+      const char* given = spec.mass_kg() != 0.0                  ? "mass_kg"
+                          : spec.inertia_kgm2_size() != 0        ? "inertia_kgm2"
+                          : spec.added_mass().values_size() != 0 ? "added_mass"
+                          : spec.weight_n() != 0.0               ? "weight_n"
+                          : spec.buoyancy_n() != 0.0             ? "buoyancy_n"
+                                                                 : nullptr;
+      if (given != nullptr) {
+        Fail(given, " must be left out with hull.spheroid_mass_properties (it is computed "
+             "from the hull)");
+      }
+      RequirePositive(h.spheroid_density_kgpm3(), "hull.spheroid_density_kgpm3");
+      RequirePositive(h.gravity_mps2(), "hull.gravity_mps2");
+      const SpheroidMassProperties props = ComputeSpheroidMassProperties(
+          h.length_m(), h.diameter_m(), h.spheroid_density_kgpm3(), h.roll_added_inertia_ratio());
+      model.mass_kg = props.mass_kg;
+      // Parallel axes: I_O = I_CG - m S(r_g)^2 (Fossen's H^T M_CG H).
+      const Eigen::Matrix3d S_rg = Skew(model.r_bg_body_m);
+      model.inertia_kgm2 =
+          Eigen::Matrix3d(props.inertia_cg_kgm2.asDiagonal()) - props.mass_kg * S_rg * S_rg;
+      spheroid_added_mass = props.added_mass_diagonal.asDiagonal();
+      model.weight_n = props.mass_kg * h.gravity_mps2();
+      model.buoyancy_n = model.weight_n;
+    }
+  }
+  if (!spheroid) {
+    model.mass_kg = spec.mass_kg();
+    if (!(model.mass_kg > 0.0) || !std::isfinite(model.mass_kg)) {
+      Fail("mass_kg must be finite and > 0, got ", model.mass_kg);
+    }
+    model.inertia_kgm2 = ReadInertia(spec);
+    model.weight_n = spec.weight_n();
+    if (!(model.weight_n > 0.0) || !std::isfinite(model.weight_n)) {
+      Fail("weight_n must be finite and > 0, got ", model.weight_n);
+    }
+    model.buoyancy_n = spec.buoyancy_n();
+    if (!(model.buoyancy_n >= 0.0) || !std::isfinite(model.buoyancy_n)) {
+      Fail("buoyancy_n must be finite and >= 0, got ", model.buoyancy_n);
+    }
+  }
 
   // Fossen (2011) eq. 3.44, with the inertia taken about O as the file gives it.
   const double m = model.mass_kg;
@@ -200,7 +442,7 @@ VehicleModel MakeVehicleModel(const v1::VehicleSpec& spec) {
   RequirePositiveDefinite(
       model.M_RB, "M_RB from mass_kg, inertia_kgm2 (about O) and center_of_gravity_body_m");
 
-  model.M_A = ReadMatrix6(spec.added_mass(), "added_mass");
+  model.M_A = spheroid ? spheroid_added_mass : ReadMatrix6(spec.added_mass(), "added_mass");
   // The skew-symmetric C_A(nu) (Fossen Thm 3.2) needs a symmetric M_A.
   RequireSymmetric(model.M_A, "added_mass");
   model.M = model.M_RB + model.M_A;
@@ -219,17 +461,49 @@ VehicleModel MakeVehicleModel(const v1::VehicleSpec& spec) {
           ? model.D_Q_forward
           : ReadDamping(spec.quadratic_damping_backward(), "quadratic_damping_backward");
 
-  std::unordered_map<std::string, int> index_by_name;
-  model.thrusters.reserve(static_cast<std::size_t>(spec.thrusters_size()));
-  for (int i = 0; i < spec.thrusters_size(); ++i) {
-    const std::string path = "thrusters[" + std::to_string(i) + "]";
-    ThrusterModel thruster = ReadThruster(spec.thrusters(i), path);
-    const auto [it, inserted] = index_by_name.emplace(thruster.name, i);
-    if (!inserted) {
-      Fail(path, ".name \"", thruster.name, "\" duplicates thrusters[", it->second, "].name");
+  if (spec.has_hull() && spec.hull().has_damping()) {
+    const v1::HullDampingSpec& d = spec.hull().damping();
+    const double times[4] = {d.surge_time_constant_s(), d.sway_time_constant_s(),
+                             d.heave_time_constant_s(), d.yaw_time_constant_s()};
+    const char* names[4] = {"surge_time_constant_s", "sway_time_constant_s",
+                            "heave_time_constant_s", "yaw_time_constant_s"};
+    const int rows[4] = {0, 1, 2, 5};
+    for (int k = 0; k < 4; ++k) {
+      RequireNonNegative(times[k], std::string("hull.damping.") + names[k]);
+      if (times[k] > 0.0) {
+        model.hull.linear_damping_diagonal(rows[k]) = model.M(rows[k], rows[k]) / times[k];
+      }
     }
-    model.thrusters.push_back(std::move(thruster));
+    const double zetas[2] = {d.roll_damping_ratio(), d.pitch_damping_ratio()};
+    const char* zeta_names[2] = {"roll_damping_ratio", "pitch_damping_ratio"};
+    const double metacentric_nm = model.weight_n * (model.r_bg_body_m.z() - model.r_bb_body_m.z());
+    for (int k = 0; k < 2; ++k) {
+      const std::string field = std::string("hull.damping.") + zeta_names[k];
+      RequireNonNegative(zetas[k], field);
+      if (zetas[k] == 0.0) continue;
+      if (!(metacentric_nm > 0.0)) {
+        Fail(field, " needs the centre of gravity below the centre of buoyancy (z_g > z_b), got "
+             "z_g = ", model.r_bg_body_m.z(), ", z_b = ", model.r_bb_body_m.z());
+      }
+      const int row = 3 + k;
+      const double omega_n = std::sqrt(metacentric_nm / model.M(row, row));
+      model.hull.linear_damping_diagonal(row) = model.M(row, row) * 2.0 * zetas[k] * omega_n;
+    }
+    RequireNonNegative(d.speed_decay_s_per_m(), "hull.damping.speed_decay_s_per_m");
+    model.hull.speed_decay_s_per_m = d.speed_decay_s_per_m();
   }
+  if (model.has_hull) {
+    model.hull_height_m = model.hull.diameter_m;
+  } else {
+    const double volume_m3 = model.buoyancy_n / (kDefaultWaterDensityKgpm3 * 9.81);
+    model.hull_height_m = std::cbrt(6.0 * volume_m3 / std::numbers::pi);
+  }
+
+  model.damping_general = !(model.D_Q_forward.isZero(0.0) && model.D_Q_backward.isZero(0.0) &&
+                            model.D_L_backward == model.D_L_forward);
+
+  ReadNamedList(spec.fins(), "fins", ReadFin, &model.fins);
+  ReadNamedList(spec.thrusters(), "thrusters", ReadThruster, &model.thrusters);
   return model;
 }
 

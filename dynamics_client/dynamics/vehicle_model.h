@@ -1,5 +1,5 @@
-// The immutable model of one vehicle: Fossen's M, D and g(eta) parameters and its
-// affine thrusters, built once from a validated VehicleSpec and shared read-only by
+// The immutable model of one vehicle: Fossen's M, D and g(eta) parameters, its
+// thrusters (any model of thruster_model.h), fins and hull, built once from a validated VehicleSpec and shared read-only by
 // every run (thread safe to read concurrently).
 //
 // Frames and units: everything is expressed in the body frame B (FRD) about its origin
@@ -13,27 +13,12 @@
 #include <Eigen/Core>
 
 #include "bathyray/v1/vehicle.pb.h"
+#include "dynamics_client/actuators/fin.h"
+#include "dynamics_client/actuators/thruster_model.h"
+#include "dynamics_client/dynamics/hull.h"
 #include "proto/proto_conversions.h"
 
 namespace bathyray {
-
-// One affine thruster (NEPTUNE eq. 4). Forward coefficients apply for rpm >= 0,
-// backward ones for rpm < 0.
-struct ThrusterModel {
-  std::string name;
-  Eigen::Vector3d position_body_m = Eigen::Vector3d::Zero();
-  // Unit force direction in B for positive rpm.
-  Eigen::Vector3d direction_body = Eigen::Vector3d::UnitX();
-  // Unit axis of the reaction torque in B; may be zero when both torque coefficients
-  // are zero.
-  Eigen::Vector3d torque_axis_body = Eigen::Vector3d::Zero();
-  double thrust_coeff_forward_n_per_rpm2 = 0.0;
-  double thrust_coeff_backward_n_per_rpm2 = 0.0;
-  double torque_coeff_forward_nm_per_rpm2 = 0.0;
-  double torque_coeff_backward_nm_per_rpm2 = 0.0;
-  // Saturation of the commanded speed, rpm; 0 means unlimited.
-  double max_rpm = 0.0;
-};
 
 struct VehicleModel {
   std::string name;
@@ -52,6 +37,9 @@ struct VehicleModel {
   Matrix6d D_L_backward = Matrix6d::Zero();
   Matrix6d D_Q_forward = Matrix6d::Zero();
   Matrix6d D_Q_backward = Matrix6d::Zero();
+  // False when D_Q is zero and the backward D_L equals the forward one, so that
+  // D(nu) nu = D_L nu (a fast path; MakeVehicleModel sets it, true is always correct).
+  bool damping_general = true;
   // Weight W = m g and buoyancy B, newtons.
   double weight_n = 0.0;
   double buoyancy_n = 0.0;
@@ -59,6 +47,13 @@ struct VehicleModel {
   Eigen::Vector3d r_bg_body_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d r_bb_body_m = Eigen::Vector3d::Zero();
   std::vector<ThrusterModel> thrusters;
+  std::vector<FinModel> fins;
+  bool has_hull = false;
+  HullModel hull;
+  // Vertical extent of the hull about O used at the surface, m: the hull's diameter,
+  // else the diameter of a sphere of the displaced volume B / (rho_1026 g_9.81).
+  double hull_height_m = 0.0;
+  bool kinematic_only = false;
 };
 
 // Validates `spec` and builds the model. Backward damping matrices default to the
@@ -74,7 +69,15 @@ struct VehicleModel {
 //   a thruster has an empty or duplicate name, a non-finite position, a direction that
 //   is not a unit vector, thrust_coeff_forward not > 0, thrust_coeff_backward not >= 0,
 //   a non-finite torque coefficient, a non-zero torque coefficient without a unit
-//   torque_axis_body, or max_rpm not finite and >= 0.
+//   torque_axis_body, or max_rpm not finite and >= 0; a thruster model's parameters
+//   out of the ranges vehicle.proto gives (e.g. "thrusters[0].dc_motor.inductance_h
+//   must be finite and > 0, got 0"), a lookup table with unequal or too few columns or
+//   commands not strictly increasing, a DC motor with dynamic_model1 or model 2;
+//   a fin with an empty or duplicate name, a non-unit lift direction or a parameter out
+//   of range; a hull with non-positive dimensions (length > diameter), or
+//   spheroid_mass_properties with mass_kg, inertia_kgm2, added_mass, weight_n or
+//   buoyancy_n also given. With spheroid_mass_properties those five come from the hull
+//   (hull.h), W = B = m g.
 // Sensors are not read here.
 VehicleModel MakeVehicleModel(const v1::VehicleSpec& spec);
 

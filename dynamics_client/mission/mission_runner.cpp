@@ -80,6 +80,8 @@ struct InternalTrack {
   int altitude_column = -1;     // DVL
   int bottom_lock_column = -1;  // DVL
   int collision_column = -1;    // contact
+  uint64_t locked_samples = 0;  // DVL: samples in bottom lock
+  double altitude_sum_m = 0.0;
   SensorSummary summary;
 };
 
@@ -454,9 +456,14 @@ class VehicleRunner {
                            : std::numeric_limits<double>::quiet_NaN();
       if (locked) {
         const double altitude = altitude_m_;
-        track.summary.min_range_m = track.summary.returns == 1 ? altitude
-                                                               : std::min(track.summary.min_range_m, altitude);
+        ++track.locked_samples;
+        track.altitude_sum_m += altitude;
+        track.summary.min_range_m = track.locked_samples == 1
+                                        ? altitude
+                                        : std::min(track.summary.min_range_m, altitude);
         track.summary.max_range_m = std::max(track.summary.max_range_m, altitude);
+        track.summary.mean_range_m =
+            track.altitude_sum_m / static_cast<double>(track.locked_samples);
       }
     }
     if (track.collision_column >= 0 && valid &&
