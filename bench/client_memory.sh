@@ -11,7 +11,7 @@ build=${1:-$source_dir/build}
 work=$(mktemp -d)
 server_pid=""
 cleanup() {
-  if [ -n "$server_pid" ]; then kill "$server_pid" 2>/dev/null || true; wait "$server_pid" 2>/dev/null || true; fi
+  if [ -n "$server_pid" ]; then pkill -P "$server_pid" 2>/dev/null || true; wait "$server_pid" 2>/dev/null || true; fi
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -34,7 +34,8 @@ YAML
 /usr/bin/time -f "%M" -o "$work/trivial_rss" "$build/dynamics_client/dynamics_client" run \
   --vehicle "$source_dir/dynamics_client/vehicles/uris.yaml" --duration 1 --thrust motor0=100 \
   --server "127.0.0.1:$port" --out "$work/trivial" >/dev/null
-kill -INT "$server_pid"; wait "$server_pid" 2>/dev/null || true; server_pid=""
+# GNU time ignores SIGINT while it waits: signal the server under it.
+pkill -INT -P "$server_pid" || true; wait "$server_pid" 2>/dev/null || true; server_pid=""
 frames=$(grep -E "^  frames" "$work/client.log" | sed 's/^ *//')
 echo "client survey, 4 sensors, remote server: $(( $(cat "$work/client_rss") / 1024 )) MiB peak RSS ($frames)"
 echo "client trivial run (binary + shared libraries): $(( $(cat "$work/trivial_rss") / 1024 )) MiB peak RSS"

@@ -51,10 +51,11 @@ void PrintSummary(const RunSetup& setup, const RunSummary& s, const RenderConnec
     std::printf("  fault     t=%.2f s %s %s: %s\n", f.t_s, f.vehicle.c_str(),
                 f.started ? "start" : "end", f.description.c_str());
   }
-  std::printf("  frames    %llu requested, %llu ok, %llu failed, %llu late\n",
+  std::printf("  frames    %llu requested, %llu ok, %llu failed (%llu by scheduled faults), %llu late\n",
               static_cast<unsigned long long>(s.frames_requested),
               static_cast<unsigned long long>(s.frames_ok),
               static_cast<unsigned long long>(s.frames_failed),
+              static_cast<unsigned long long>(s.frames_failed_by_faults),
               static_cast<unsigned long long>(s.frames_late));
   if (s.stream_reconnects > 0) {
     std::printf("  stream    reopened %llu times\n", static_cast<unsigned long long>(s.stream_reconnects));
@@ -94,7 +95,7 @@ int DynamicsClientMain(int argc, char** argv) {
   CLI::App* render = app.add_subcommand("render", "render one frame at one pose to JSON");
   render->add_option("--scene", render_options.scene_path, "scene file or bare terrain file")
       ->required()->check(CLI::ExistingFile);
-  render->add_option("--sensor", render_options.sensor, "sensor kind: echo, sss (side-scan), mbes (multibeam)")
+  render->add_option("--sensor", render_options.sensor, "sensor kind: echo, sss (side-scan), mbes (multibeam), camera")
       ->capture_default_str();
   render->add_flag("--truth", render_options.truth, "side-scan: add per-sample ground truth");
   render->add_option("--pose", render_options.pose, "vehicle pose N,E,D,ROLL,PITCH,YAW (m, deg)")
@@ -103,7 +104,10 @@ int DynamicsClientMain(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   render->add_option("--seed", render_options.seed, "frame seed")->capture_default_str();
   render->add_option("--server", server, "render servers HOST:PORT[,...]; none = embedded");
-  render->add_option("--out", render_options.out_path, "output JSON file")->required();
+  render->add_option("--out", render_options.out_path, "output JSON file (camera: FILE.png or .jpg)")->required();
+  render->add_option("--depth", render_options.depth_path,
+                     "camera: depth image, .png (16-bit mm) or .tiff (float32 m)");
+  render->add_option("--mask", render_options.mask_path, "camera: object-id mask, 16-bit .png");
 
   try {
     app.parse(argc, argv);
@@ -148,7 +152,8 @@ int DynamicsClientMain(int argc, char** argv) {
       WriteSummaryJson(summary, (std::filesystem::path(out_dir) / "summary.json").string());
       WriteRunJson(setup, summary, (std::filesystem::path(out_dir) / "run.json").string());
       PrintSummary(setup, summary, *connection, out_dir);
-      return summary.frames_failed == 0 ? 0 : 1;
+      // Frames failed on purpose by the scenario's fault schedule are not a failure.
+      return summary.frames_failed == summary.frames_failed_by_faults ? 0 : 1;
     }
     auto connection = RenderConnection::Open(server);
     RunRenderCommand(render_options, *connection);

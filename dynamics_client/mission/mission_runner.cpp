@@ -234,9 +234,11 @@ class VehicleRunner {
         } else if (track.fault == v1::SENSOR_FAULT_DROPOUT) {
           stream->Fail(seq, grpc::StatusCode::UNAVAILABLE,
                        "sensor dropout (scheduled fault); frame not rendered");
+          ++frames_faulted_;
         } else if (server_down) {
           stream->Fail(seq, grpc::StatusCode::UNAVAILABLE,
                        "render server lost (scheduled fault); frame not rendered");
+          ++frames_faulted_;
         } else {
           v1::FrameContext context;
           context.set_scene_id(scene_id);
@@ -265,6 +267,7 @@ class VehicleRunner {
             if (server_down) {
               stream->Fail(seq, grpc::StatusCode::UNAVAILABLE,
                            "render server lost (scheduled fault); ray not traced");
+              ++frames_faulted_;
               continue;
             }
             v1::RenderRequest request;
@@ -386,6 +389,7 @@ class VehicleRunner {
   }
 
   const VehicleModel& model() const { return model_; }
+  uint64_t frames_faulted() const { return frames_faulted_; }
   const VehicleSetup& setup() const { return setup_; }
 
  private:
@@ -491,6 +495,7 @@ class VehicleRunner {
   std::vector<InternalTrack> internal_;
   std::map<uint64_t, v1::RenderResult> stuck_results_;
   v1::RenderResult scratch_result_;
+  uint64_t frames_faulted_ = 0;  // frames failed on purpose by scheduled faults
   VehicleSummary summary_;
 };
 
@@ -521,6 +526,7 @@ nlohmann::ordered_json SummaryJson(const RunSummary& summary) {
   json["frames_requested"] = summary.frames_requested;
   json["frames_ok"] = summary.frames_ok;
   json["frames_failed"] = summary.frames_failed;
+  json["frames_failed_by_faults"] = summary.frames_failed_by_faults;
   json["frames_late"] = summary.frames_late;
   if (!summary.first_error.empty()) json["first_error"] = summary.first_error;
   nlohmann::ordered_json vehicles = nlohmann::ordered_json::array();
@@ -655,6 +661,7 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
     vehicle->DrainFrames(&stream, pacer, /*wait=*/true, wait_for_rays, &summary);
   }
   summary.frames_requested = sequence;
+  for (const auto& vehicle : vehicles) summary.frames_failed_by_faults += vehicle->frames_faulted();
   summary.stream_reconnects = stream.reconnects();
   for (auto& vehicle : vehicles) summary.vehicles.push_back(vehicle->Finish());
   summary.wall_time_s =

@@ -62,6 +62,9 @@ struct RunSummary {
   uint64_t frames_requested = 0;
   uint64_t frames_ok = 0;
   uint64_t frames_failed = 0;
+  // Of frames_failed, those a scheduled fault (render server loss, sensor dropout)
+  // failed on purpose.
+  uint64_t frames_failed_by_faults = 0;
   uint64_t frames_late = 0;
   uint64_t stream_reconnects = 0;
   std::string scene_id;

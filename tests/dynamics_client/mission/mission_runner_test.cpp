@@ -180,6 +180,7 @@ TEST(MissionRunnerFaultsTest, ScheduledFaultsFireAtTheirTimesAndTheRunCompletes)
   for (const std::string& status : EchoStatuses(echo, 3.0, 4.0)) EXPECT_EQ(status, "14");
   for (const std::string& status : EchoStatuses(echo, 4.0, 6.1)) EXPECT_EQ(status, "0");
   EXPECT_EQ(summary.frames_failed, 20u);
+  EXPECT_EQ(summary.frames_failed_by_faults, 20u);  // all of them on purpose
   EXPECT_EQ(summary.frames_ok, 41u);
 
   // Symmetric thrust: no yaw rate until motor0 fails at 2 s, then URIS turns.
@@ -252,6 +253,45 @@ TEST(MissionRunnerSensorsTest, InternalSensorsSampleAtTheirRatesAndTheDvlLocksOn
   RunMission(setup, *connection, again);
   for (const char* file : {"/trajectory.csv", "/sensors/dvl.csv", "/sensors/depth.csv"}) {
     EXPECT_EQ(ReadFileBytes(out + file), ReadFileBytes(again + file)) << file;
+  }
+}
+
+TEST(MissionRunnerDemoTest, RemusSurveyScenarioFliesItsLinesThroughItsFaults) {
+  RunSetup setup = LoadScenarioRun(kSource + "/dynamics_client/scenarios/remus_survey.yaml");
+  setup.scenario.set_duration_s(140.0);  // past both faults
+  const std::string out = ::testing::TempDir() + "mission_runner_remus";
+  std::filesystem::remove_all(out);
+  auto connection = RenderConnection::Open("");
+  const RunSummary summary = RunMission(setup, *connection, out);
+  EXPECT_EQ(summary.faults.size(), 4u);
+  EXPECT_GT(summary.frames_failed, 0u);
+  EXPECT_EQ(summary.frames_failed, summary.frames_failed_by_faults) << summary.first_error;
+  // Survey progress: the mission has moved past its first waypoints and the DVL held
+  // bottom lock near the commanded 10 m altitude on the line.
+  const auto trajectory = ReadCsv(out + "/trajectory.csv");
+  ASSERT_GT(trajectory.size(), 2u);
+  size_t waypoint_column = 0;
+  for (size_t c = 0; c < trajectory[0].size(); ++c) {
+    if (trajectory[0][c] == "mission_waypoint") waypoint_column = c;
+  }
+  ASSERT_GT(waypoint_column, 0u);
+  EXPECT_GE(std::stod(trajectory.back()[waypoint_column]), 2.0);
+  const auto dvl = ReadCsv(out + "/sensors/dvl.csv");
+  int locked_near_10_m = 0;
+  for (size_t i = 1; i < dvl.size(); ++i) {
+    const double t_s = std::stod(dvl[i][0]);
+    if (t_s > 60.0 && t_s < 110.0 && dvl[i][2] == "1" && std::abs(std::stod(dvl[i][6]) - 10.0) < 2.5) {
+      ++locked_near_10_m;
+    }
+  }
+  // Of the 250 samples over those 50 s, crossing the 6 m mound at N 140, E 60.
+  EXPECT_GT(locked_near_10_m, 225);
+  // During the server loss the DVL has no bottom lock (water track).
+  for (size_t i = 1; i < dvl.size(); ++i) {
+    const double t_s = std::stod(dvl[i][0]);
+    if (t_s >= 120.0 && t_s < 130.0) {
+      EXPECT_EQ(dvl[i][2], "0") << "t = " << t_s;
+    }
   }
 }
 
