@@ -17,6 +17,7 @@ PACKAGES=(
   libtbb-dev                          # worker parallelism
   libcli11-dev                        # command lines
   libssl-dev                          # SHA-256 scene content hashes
+  gnuplot-nox                         # benchmark report plots (scripts/bench.sh)
 )
 
 SUDO=""
