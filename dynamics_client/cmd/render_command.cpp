@@ -2,13 +2,16 @@
 
 #include <google/protobuf/util/json_util.h>
 
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "dynamics_client/mission/scene_file.h"
+#include "dynamics_client/output/camera_log.h"
 #include "dynamics_client/sensors/default_specs.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
@@ -82,9 +85,34 @@ void FillContext(const std::string& scene_id, const v1::Pose& pose, uint64_t see
 }  // namespace
 
 void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& connection) {
-  if (options.sensor != "echo" && options.sensor != "sss" && options.sensor != "mbes") {
+  if (options.sensor != "echo" && options.sensor != "sss" && options.sensor != "mbes" &&
+      options.sensor != "camera") {
     throw std::invalid_argument("--sensor '" + options.sensor +
-                                "' is not known (known: echo, sss, mbes)");
+                                "' is not known (known: echo, sss, mbes, camera)");
+  }
+  if (options.sensor != "camera" && (!options.depth_path.empty() || !options.mask_path.empty())) {
+    throw std::invalid_argument("--depth and --mask apply to --sensor camera only");
+  }
+  v1::ImageEncoding encoding = v1::IMAGE_ENCODING_PNG;
+  if (options.sensor == "camera") {
+    std::string ext = std::filesystem::path(options.out_path).extension().string();
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext == ".jpg" || ext == ".jpeg") {
+      encoding = v1::IMAGE_ENCODING_JPEG;
+    } else if (ext != ".png") {
+      throw std::invalid_argument("--out " + options.out_path +
+                                  ": a camera frame is written as .png or .jpg/.jpeg");
+    }
+    const std::string depth_ext = std::filesystem::path(options.depth_path).extension().string();
+    if (!options.depth_path.empty() && depth_ext != ".png" && depth_ext != ".tiff" &&
+        depth_ext != ".tif") {
+      throw std::invalid_argument("--depth " + options.depth_path +
+                                  ": the extension must be .png (16-bit mm) or .tiff/.tif (float32 m)");
+    }
+    if (!options.mask_path.empty() &&
+        std::filesystem::path(options.mask_path).extension().string() != ".png") {
+      throw std::invalid_argument("--mask " + options.mask_path + ": the mask is written as .png");
+    }
   }
   const v1::Pose pose = ParsePoseArgument(options.pose);
 
@@ -115,6 +143,30 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     const grpc::Status status = connection.stub().RenderSideScan(&context, request, &result);
     if (!status.ok()) throw std::runtime_error(StatusText("RenderSideScan", status));
     WriteJson(result, options.out_path);
+  } else if (options.sensor == "camera") {
+    v1::CameraRequest request;
+    FillContext(info.scene_id(), pose, options.seed, &request);
+    v1::CameraSpec defaults = DefaultCameraSpec();
+    if (!options.spec_path.empty()) {
+      // Lamps listed in the file replace the default pair instead of adding to it.
+      v1::CameraSpec from_file;
+      LoadMessageFile(options.spec_path, &from_file);
+      if (from_file.lamps_size() > 0) defaults.clear_lamps();
+    }
+    *request.mutable_spec() = SpecFor(defaults, options.spec_path);
+    request.mutable_spec()->set_encoding(encoding);
+    if (!options.depth_path.empty()) request.mutable_spec()->set_want_depth(true);
+    if (!options.mask_path.empty()) request.mutable_spec()->set_want_mask(true);
+    v1::CameraResult result;
+    const grpc::Status status = connection.stub().RenderCamera(&context, request, &result);
+    if (!status.ok()) throw std::runtime_error(StatusText("RenderCamera", status));
+    WriteImageBytes(result.image(), options.out_path);
+    if (!options.depth_path.empty()) {
+      WriteDepthImage(result.depth(), result.width_px(), result.height_px(), options.depth_path);
+    }
+    if (!options.mask_path.empty()) {
+      WriteMaskImage(result.mask(), result.width_px(), result.height_px(), options.mask_path);
+    }
   } else {
     v1::MultibeamRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);

@@ -1,5 +1,8 @@
 // `dynamics_client render`: one frame at one pose, written as JSON (the result message
-// in protobuf's JSON mapping with proto field names, e.g. range_m, hit_ned_m).
+// in protobuf's JSON mapping with proto field names, e.g. range_m, hit_ned_m); for the
+// camera, the image itself (--out FILE.png or .jpg), with the depth (--depth FILE: .png
+// 16-bit millimetres or .tiff/.tif float32 metres) and object-id mask (--mask FILE.png,
+// 16-bit) when asked for.
 #pragma once
 
 #include <string>
@@ -10,7 +13,7 @@ namespace bathyray {
 
 struct RenderCommandOptions {
   std::string scene_path;
-  // echo, sss (side-scan) or mbes (multibeam).
+  // echo, sss (side-scan), mbes (multibeam) or camera.
   std::string sensor = "echo";
   std::string pose;  // "N,E,D,ROLL,PITCH,YAW": metres and degrees
   std::string spec_path;
@@ -18,6 +21,9 @@ struct RenderCommandOptions {
   uint64_t seed = 0;
   // Side-scan: fill the per-sample ground truth.
   bool truth = false;
+  // Camera: where to write the depth and mask images (empty: not requested).
+  std::string depth_path;
+  std::string mask_path;
 };
 
 // Parses "N,E,D,ROLL,PITCH,YAW" (degrees) into X_WB; throws std::invalid_argument.

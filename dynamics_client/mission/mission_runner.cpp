@@ -414,6 +414,9 @@ class VehicleRunner {
       case v1::RenderResult::kMultibeam:
         result->mutable_multibeam()->set_t_s(t_s);
         break;
+      case v1::RenderResult::kCamera:
+        result->mutable_camera()->set_t_s(t_s);
+        break;
       default:
         break;
     }
@@ -430,6 +433,9 @@ class VehicleRunner {
         break;
       case v1::SensorConfig::kMultibeam:
         result->mutable_multibeam()->set_t_s(t_s);
+        break;
+      case v1::SensorConfig::kCamera:
+        result->mutable_camera()->set_t_s(t_s);
         break;
       default:
         break;
@@ -620,6 +626,12 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
   // and a frame beyond a generous window fails rather than stalling the clock.
   stream_options.block_when_full = !pacer.real_time();
   stream_options.window = pacer.real_time() ? 1024 : 64;
+  // Camera frames are megabytes each: keep fewer in flight.
+  for (const VehicleSetup& v : setup.vehicles) {
+    for (const v1::SensorConfig& sensor : v.sensors) {
+      if (sensor.has_camera()) stream_options.window = pacer.real_time() ? 32 : 8;
+    }
+  }
   FrameStream stream(connection, stream_options);
   const bool wait_for_rays = !pacer.real_time();
 

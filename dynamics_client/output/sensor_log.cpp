@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "dynamics_client/output/camera_log.h"
 #include "dynamics_client/output/csv_writer.h"
 
 namespace bathyray {
@@ -242,6 +243,26 @@ class MultibeamLog final : public LogBase {
   RangeStats ranges_;
 };
 
+// Camera frames: numbered image files and a CSV (output/camera_log.h).
+class CameraSensorLog final : public SensorLog {
+ public:
+  CameraSensorLog(const v1::SensorConfig& config, const std::string& base)
+      : log_(config, base) {}
+  void Add(const v1::RenderResult& frame, bool late) override {
+    if (late) ++late_;
+    log_.Add(frame);
+  }
+  SensorSummary Finish() override {
+    SensorSummary summary = log_.Finish();
+    summary.late = late_;
+    return summary;
+  }
+
+ private:
+  CameraLog log_;
+  uint64_t late_ = 0;
+};
+
 }  // namespace
 
 std::unique_ptr<SensorLog> MakeSensorLog(const v1::SensorConfig& config,
@@ -253,6 +274,8 @@ std::unique_ptr<SensorLog> MakeSensorLog(const v1::SensorConfig& config,
       return std::make_unique<SideScanLog>(config, base_path);
     case v1::SensorConfig::kMultibeam:
       return std::make_unique<MultibeamLog>(config, base_path);
+    case v1::SensorConfig::kCamera:
+      return std::make_unique<CameraSensorLog>(config, base_path);
     default:
       break;
   }

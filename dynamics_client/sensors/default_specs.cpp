@@ -68,4 +68,25 @@ v1::MultibeamSpec DefaultMultibeamSpec() {
   return spec;
 }
 
+v1::CameraSpec DefaultCameraSpec() {
+  v1::CameraSpec spec;
+  // R_BC = Rz(90 deg): optical x = body y (starboard), optical y = -body x, z = body z.
+  *spec.mutable_mount_body() = MakePoseProto(Eigen::Vector3d::Zero(), {0.0, 0.0, 90.0 * kDegToRad});
+  spec.set_width_px(640);
+  spec.set_height_px(480);
+  spec.set_horizontal_fov_deg(70.0);
+  spec.set_near_m(0.1);
+  spec.set_far_m(50.0);
+  spec.set_water_type("IB");
+  for (double y : {-0.3, 0.3}) {
+    v1::CameraLamp* lamp = spec.add_lamps();
+    lamp->mutable_position_body_m()->set_y(y);
+    lamp->mutable_direction_body()->set_z(1.0);
+    lamp->set_cone_half_angle_rad(0.6);
+    lamp->set_intensity(20.0);
+  }
+  spec.set_encoding(v1::IMAGE_ENCODING_PNG);
+  return spec;
+}
+
 }  // namespace bathyray

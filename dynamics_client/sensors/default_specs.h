@@ -2,6 +2,7 @@
 // --spec is given and as the base a --spec file's fields are merged onto.
 #pragma once
 
+#include "bathyray/v1/camera.pb.h"
 #include "bathyray/v1/echo_sounder.pb.h"
 #include "bathyray/v1/multibeam.pb.h"
 #include "bathyray/v1/side_scan.pb.h"
@@ -22,5 +23,11 @@ v1::SideScanSpec DefaultSideScanSpec();
 // beams over 120 deg, 1 x 1 deg Gaussian beams, 16 rays per beam; 100 m range, 0.05 m
 // bins; noise 50 dB; TVG off; no water column.
 v1::MultibeamSpec DefaultMultibeamSpec();
+
+// 640 x 480 px, 70 deg horizontal field of view, at the body origin looking straight
+// down (image x to starboard, image y aft); near 0.1 m, far 50 m; Jerlov IB water, sun
+// at the surface irradiance 1; two lamps 0.3 m to port and starboard pointing down,
+// 0.6 rad half-angle, intensity 20; gain 1, no noise; PNG.
+v1::CameraSpec DefaultCameraSpec();
 
 }  // namespace bathyray

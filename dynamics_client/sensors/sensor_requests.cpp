@@ -17,7 +17,13 @@ void FillSensorRequest(const v1::SensorConfig& config, const v1::FrameContext& c
       *request->mutable_multibeam()->mutable_context() = context;
       *request->mutable_multibeam()->mutable_spec() = config.multibeam();
       return;
+    case v1::SensorConfig::kCamera:
+      *request->mutable_camera()->mutable_context() = context;
+      *request->mutable_camera()->mutable_spec() = config.camera();
+      return;
     case v1::SensorConfig::SPEC_NOT_SET:
+      return;
+    default:  // internal sensors (internal_sensors.proto) are not rendered
       return;
   }
 }

@@ -30,6 +30,19 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-rays", options.limits.max_rays_per_request, "rays per request limit")
       ->capture_default_str();
+  app.add_option("--max-pixels", options.limits.max_camera_pixels,
+                 "camera pixels (width x height) per frame limit; the message-size limit is "
+                 "raised to fit the largest frame")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--shaders", options.camera.shaders_dir,
+                 "directory of the camera's GLSL shaders (default: the source tree's shaders/)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--gl-contexts", options.camera.gl_contexts,
+                 "OSMesa contexts, i.e. camera frames rendered at once (0 = 2); llvmpipe shares "
+                 "its rasteriser per process, so scale with processes (and LP_NUM_THREADS)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   options.limits.max_message_bytes = max_message_mb << 20;
 

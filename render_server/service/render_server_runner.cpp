@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -19,8 +20,12 @@ grpc::ChannelArguments RenderChannelArguments(int max_message_bytes) {
 }
 
 RenderServer::RenderServer(const RenderServerOptions& options)
-    : service_(options.terrains_dir, options.limits),
-      max_message_bytes_(options.limits.max_message_bytes) {
+    : service_(options.terrains_dir, options.limits, options.camera),
+      // Large enough for the largest camera frame the limits allow.
+      max_message_bytes_(static_cast<int>(std::min<uint64_t>(
+          std::max<uint64_t>(static_cast<uint64_t>(options.limits.max_message_bytes),
+                             CameraMessageBytes(options.limits.max_camera_pixels)),
+          static_cast<uint64_t>(std::numeric_limits<int>::max())))) {
   grpc::EnableDefaultHealthCheckService(true);
   // Server reflection (grpc.reflection.v1alpha), so grpc_cli and grpcurl can list and
   // call the service without the .proto files.

@@ -21,6 +21,7 @@ struct RenderServerOptions {
   int threads = 0;
   std::filesystem::path terrains_dir;
   ServiceLimits limits;
+  CameraServiceOptions camera;
 };
 
 class RenderServer {

@@ -7,14 +7,19 @@
 #include "render_server/acoustic/echo_sounder.h"
 #include "render_server/acoustic/multibeam.h"
 #include "render_server/acoustic/side_scan.h"
+#include "render_server/camera/camera_frame.h"
 #include "render_server/scene/scene_builder.h"
 #include "render_server/scene/scene_error.h"
 #include "render_server/service/request_validation.h"
 
 namespace bathyray {
 
-RenderServiceImpl::RenderServiceImpl(std::filesystem::path terrains_dir, ServiceLimits limits)
-    : limits_(limits), scenes_(std::move(terrains_dir), limits.max_scenes) {}
+RenderServiceImpl::RenderServiceImpl(std::filesystem::path terrains_dir, ServiceLimits limits,
+                                     const CameraServiceOptions& camera)
+    : limits_(limits),
+      scenes_(std::move(terrains_dir), limits.max_scenes),
+      cameras_(std::make_unique<CameraContextPool>(LoadShaderSources(camera.shaders_dir),
+                                                   camera.gl_contexts)) {}
 
 template <typename Body>
 grpc::Status RenderServiceImpl::Guard(const char* rpc, Body&& body) {
@@ -131,6 +136,31 @@ grpc::Status RenderServiceImpl::DoMultibeam(const v1::MultibeamRequest& request,
   return grpc::Status::OK;
 }
 
+grpc::Status RenderServiceImpl::DoCamera(const v1::CameraRequest& request, std::string_view field,
+                                         v1::CameraResult* response) {
+  grpc::Status status = ValidateCameraRequest(request, limits_, field);
+  if (!status.ok()) return status;
+  std::shared_ptr<const Scene> scene;
+  if (!(status = FindScene(request.context(), field, &scene)).ok()) return status;
+  thread_local CameraFrameScratch scratch;
+  try {
+    RenderCameraFrame(*cameras_, *scene, ToEigen(request.context().vehicle_pose_ned()),
+                      MakeCameraParams(request.spec()), request.context().seed(),
+                      request.context().t_s(), &scratch, response);
+  } catch (const std::invalid_argument& e) {
+    // Only the lens distortion plan throws this: coefficients that fold the image.
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                        std::string(field) + (field.empty() ? "" : ".") + "spec.distortion: " +
+                            e.what());
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status RenderServiceImpl::RenderCamera(grpc::ServerContext*, const v1::CameraRequest* request,
+                                             v1::CameraResult* response) {
+  return Guard("RenderCamera", [&] { return DoCamera(*request, "", response); });
+}
+
 grpc::Status RenderServiceImpl::RenderSideScan(grpc::ServerContext*,
                                                const v1::SideScanRequest* request,
                                                v1::SideScanResult* response) {
@@ -159,11 +189,13 @@ grpc::Status RenderServiceImpl::DoRender(const v1::RenderRequest& request,
       return DoSideScan(request.side_scan(), "side_scan", result->mutable_side_scan());
     case v1::RenderRequest::kMultibeam:
       return DoMultibeam(request.multibeam(), "multibeam", result->mutable_multibeam());
+    case v1::RenderRequest::kCamera:
+      return DoCamera(request.camera(), "camera", result->mutable_camera());
     case v1::RenderRequest::SENSOR_NOT_SET:
       break;
   }
   return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                      "sensor must be set (one of: echo_sounder, side_scan, multibeam)");
+                      "sensor must be set (one of: echo_sounder, side_scan, multibeam, camera)");
 }
 
 grpc::Status RenderServiceImpl::RenderStream(

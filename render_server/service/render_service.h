@@ -10,14 +10,26 @@
 #include <memory>
 
 #include "bathyray/v1/render_service.grpc.pb.h"
+#include "render_server/camera/camera_context_pool.h"
 #include "render_server/scene/scene_store.h"
 #include "render_server/service/service_limits.h"
 
 namespace bathyray {
 
+// Camera rendering: where the GLSL shaders are and how many OSMesa contexts to keep.
+struct CameraServiceOptions {
+  // Empty: the source tree's shaders/ (DefaultShadersDir()).
+  std::filesystem::path shaders_dir;
+  // GL contexts (concurrent camera renders); 0 means 2.
+  int gl_contexts = 0;
+};
+
 class RenderServiceImpl final : public v1::RenderService::Service {
  public:
-  RenderServiceImpl(std::filesystem::path terrains_dir, ServiceLimits limits);
+  // Loads and compiles the camera shaders: throws ShaderError (a broken or missing
+  // shader, by file and line) or std::runtime_error (no OSMesa context).
+  RenderServiceImpl(std::filesystem::path terrains_dir, ServiceLimits limits,
+                    const CameraServiceOptions& camera = {});
 
   grpc::Status LoadScene(grpc::ServerContext* context, const v1::LoadSceneRequest* request,
                          v1::SceneInfo* response) override;
@@ -33,6 +45,8 @@ class RenderServiceImpl final : public v1::RenderService::Service {
                               v1::SideScanResult* response) override;
   grpc::Status RenderMultibeam(grpc::ServerContext* context, const v1::MultibeamRequest* request,
                                v1::MultibeamResult* response) override;
+  grpc::Status RenderCamera(grpc::ServerContext* context, const v1::CameraRequest* request,
+                            v1::CameraResult* response) override;
   grpc::Status RenderStream(
       grpc::ServerContext* context,
       grpc::ServerReaderWriter<v1::RenderResult, v1::RenderRequest>* stream) override;
@@ -47,6 +61,8 @@ class RenderServiceImpl final : public v1::RenderService::Service {
                           v1::SideScanResult* response);
   grpc::Status DoMultibeam(const v1::MultibeamRequest& request, std::string_view field,
                            v1::MultibeamResult* response);
+  grpc::Status DoCamera(const v1::CameraRequest& request, std::string_view field,
+                        v1::CameraResult* response);
   // The scene a frame names, or NOT_FOUND naming the field.
   grpc::Status FindScene(const v1::FrameContext& context, std::string_view field,
                          std::shared_ptr<const Scene>* scene) const;
@@ -57,6 +73,7 @@ class RenderServiceImpl final : public v1::RenderService::Service {
 
   ServiceLimits limits_;
   SceneStore scenes_;
+  std::unique_ptr<CameraContextPool> cameras_;
   std::atomic<uint64_t> next_request_id_{1};
 };
 

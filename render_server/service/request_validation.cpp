@@ -9,6 +9,8 @@
 #include "render_server/acoustic/multibeam.h"
 #include "render_server/acoustic/range_bins.h"
 #include "render_server/acoustic/side_scan.h"
+#include "render_server/camera/camera_params.h"
+#include "render_server/camera/jerlov_water.h"
 #include "render_server/acoustic/sonar_signal.h"
 
 namespace bathyray {
@@ -230,6 +232,135 @@ grpc::Status ValidateMultibeamRequest(const v1::MultibeamRequest& request,
     return Exhausted(os.str());
   }
   return CheckSonarCommon(spec.along_track(), spec.across_track(), spec.signal(), f);
+}
+
+namespace {
+
+// Largest image side: the distortion view may be up to twice as large, within
+// llvmpipe's 16384-pixel render-buffer limit.
+constexpr uint32_t kMaxCameraSidePx = 8192;
+
+bool Finite(double v) { return std::isfinite(v); }
+
+grpc::Status CheckLamp(const v1::CameraLamp& lamp, const std::string& f) {
+  std::string error = ValidateVector3(lamp.position_body_m(), Join(f, "position_body_m"));
+  if (error.empty()) error = ValidateVector3(lamp.direction_body(), Join(f, "direction_body"));
+  if (!error.empty()) return Invalid(error);
+  const v1::Vector3& d = lamp.direction_body();
+  if (d.x() == 0 && d.y() == 0 && d.z() == 0) return Invalid(Join(f, "direction_body must not be zero"));
+  const double cone = lamp.cone_half_angle_rad();
+  if (!(cone > 0.0 && cone <= 1.5707963267948966)) {
+    return Invalid(Describe(Join(f, "cone_half_angle_rad"), "must be in (0, pi/2]", cone));
+  }
+  if (!(lamp.intensity() > 0.0) || !Finite(lamp.intensity())) {
+    return Invalid(Describe(Join(f, "intensity"), "must be > 0", lamp.intensity()));
+  }
+  return grpc::Status::OK;
+}
+
+}  // namespace
+
+grpc::Status ValidateCameraRequest(const v1::CameraRequest& request, const ServiceLimits& limits,
+                                   std::string_view field) {
+  if (!request.has_context()) return Invalid(Join(field, "context must be set"));
+  grpc::Status status = ValidateFrameContext(request.context(), Join(field, "context"));
+  if (!status.ok()) return status;
+  const std::string f = Join(field, "spec");
+  if (!request.has_spec()) return Invalid(f + " must be set");
+  const v1::CameraSpec& spec = request.spec();
+  if (!spec.has_mount_body()) return Invalid(Join(f, "mount_body") + " must be set");
+  std::string error = ValidatePose(spec.mount_body(), Join(f, "mount_body"));
+  if (!error.empty()) return Invalid(error);
+
+  if (spec.width_px() == 0) return Invalid(Join(f, "width_px must be >= 1"));
+  if (spec.height_px() == 0) return Invalid(Join(f, "height_px must be >= 1"));
+  const uint64_t pixels = static_cast<uint64_t>(spec.width_px()) * spec.height_px();
+  if (pixels > limits.max_camera_pixels) {
+    std::ostringstream os;
+    os << Join(f, "width_px") << " x height_px = " << spec.width_px() << " x " << spec.height_px()
+       << " = " << pixels << " pixels exceeds the limit of " << limits.max_camera_pixels;
+    return Exhausted(os.str());
+  }
+  if (spec.width_px() > kMaxCameraSidePx || spec.height_px() > kMaxCameraSidePx) {
+    std::ostringstream os;
+    os << Join(f, "width_px") << " / height_px " << spec.width_px() << " x " << spec.height_px()
+       << ": each side must be <= " << kMaxCameraSidePx;
+    return Exhausted(os.str());
+  }
+  const bool no_intrinsics =
+      spec.fx_px() == 0 && spec.fy_px() == 0 && spec.cx_px() == 0 && spec.cy_px() == 0;
+  if (no_intrinsics) {
+    const double fov = spec.horizontal_fov_deg();
+    if (!(fov > 0.0 && fov < 170.0)) {
+      return Invalid(Describe(Join(f, "horizontal_fov_deg"),
+                              "must be in (0, 170) when fx_px, fy_px, cx_px, cy_px are all 0", fov));
+    }
+  } else {
+    if (!(spec.fx_px() > 0.0) || !Finite(spec.fx_px())) {
+      return Invalid(Describe(Join(f, "fx_px"), "must be > 0", spec.fx_px()));
+    }
+    if (!(spec.fy_px() > 0.0) || !Finite(spec.fy_px())) {
+      return Invalid(Describe(Join(f, "fy_px"), "must be > 0", spec.fy_px()));
+    }
+    if (!Finite(spec.cx_px())) return Invalid(Describe(Join(f, "cx_px"), "must be finite", spec.cx_px()));
+    if (!Finite(spec.cy_px())) return Invalid(Describe(Join(f, "cy_px"), "must be finite", spec.cy_px()));
+  }
+  if (!(spec.near_m() > 0.0) || !Finite(spec.near_m())) {
+    return Invalid(Describe(Join(f, "near_m"), "must be > 0", spec.near_m()));
+  }
+  if (!(spec.far_m() > spec.near_m()) || !Finite(spec.far_m())) {
+    return Invalid(Describe(Join(f, "far_m"), "must be finite and > near_m", spec.far_m()));
+  }
+  if (spec.far_m() > limits.max_range_m) {
+    return Exhausted(Describe(Join(f, "far_m"),
+                              ("must be <= " + std::to_string(limits.max_range_m)).c_str(),
+                              spec.far_m()));
+  }
+  if (!ParseJerlovWater(spec.water_type())) {
+    return Invalid(Join(f, "water_type") + " must be one of I, IA, IB, II, III, 1C, 3C, 5C, 7C, 9C, got \"" +
+                   spec.water_type() + "\"");
+  }
+  if (spec.has_surface_irradiance() &&
+      (!(spec.surface_irradiance() >= 0.0) || !Finite(spec.surface_irradiance()))) {
+    return Invalid(Describe(Join(f, "surface_irradiance"), "must be >= 0", spec.surface_irradiance()));
+  }
+  if (spec.lamps_size() > kMaxCameraLamps) {
+    std::ostringstream os;
+    os << Join(f, "lamps") << " has " << spec.lamps_size() << " lamps; at most " << kMaxCameraLamps;
+    return Invalid(os.str());
+  }
+  for (int i = 0; i < spec.lamps_size(); ++i) {
+    status = CheckLamp(spec.lamps(i), Join(f, "lamps[" + std::to_string(i) + "]"));
+    if (!status.ok()) return status;
+  }
+  const v1::CameraDistortion& d = spec.distortion();
+  const std::pair<const char*, double> coefficients[] = {
+      {"k1", d.k1()}, {"k2", d.k2()}, {"p1", d.p1()}, {"p2", d.p2()}, {"k3", d.k3()}};
+  for (const auto& [name, value] : coefficients) {
+    if (!Finite(value)) return Invalid(Describe(Join(Join(f, "distortion"), name), "must be finite", value));
+  }
+  const v1::CameraNoise& n = spec.noise();
+  const std::string nf = Join(f, "noise");
+  if (!(n.gain() >= 0.0) || !Finite(n.gain())) {
+    return Invalid(Describe(Join(nf, "gain"), "must be >= 0 (0 means 1)", n.gain()));
+  }
+  if (!(n.gaussian_stddev_dn() >= 0.0) || !Finite(n.gaussian_stddev_dn())) {
+    return Invalid(Describe(Join(nf, "gaussian_stddev_dn"), "must be >= 0", n.gaussian_stddev_dn()));
+  }
+  if (!(n.salt_pepper_fraction() >= 0.0 && n.salt_pepper_fraction() < 1.0)) {
+    return Invalid(Describe(Join(nf, "salt_pepper_fraction"), "must be in [0, 1)", n.salt_pepper_fraction()));
+  }
+  if (!v1::ImageEncoding_IsValid(spec.encoding())) {
+    return Invalid(Describe(Join(f, "encoding"), "must be RAW, PNG or JPEG", spec.encoding()));
+  }
+  if (spec.jpeg_quality() > 100) {
+    return Invalid(Describe(Join(f, "jpeg_quality"), "must be in [1, 100] (0 means 90)", spec.jpeg_quality()));
+  }
+  if (spec.has_texture_contrast() &&
+      !(spec.texture_contrast() >= 0.0 && spec.texture_contrast() < 1.0)) {
+    return Invalid(Describe(Join(f, "texture_contrast"), "must be in [0, 1)", spec.texture_contrast()));
+  }
+  return grpc::Status::OK;
 }
 
 }  // namespace bathyray

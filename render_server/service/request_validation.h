@@ -7,6 +7,7 @@
 
 #include <grpcpp/support/status.h>
 
+#include "bathyray/v1/camera.pb.h"
 #include "bathyray/v1/echo_sounder.pb.h"
 #include "bathyray/v1/multibeam.pb.h"
 #include "bathyray/v1/side_scan.pb.h"
@@ -27,5 +28,10 @@ grpc::Status ValidateSideScanRequest(const v1::SideScanRequest& request, const S
 
 grpc::Status ValidateMultibeamRequest(const v1::MultibeamRequest& request,
                                       const ServiceLimits& limits, std::string_view field);
+
+// Camera: pixel count beyond limits.max_camera_pixels or far_m beyond limits.max_range_m
+// is RESOURCE_EXHAUSTED; every other bad field INVALID_ARGUMENT.
+grpc::Status ValidateCameraRequest(const v1::CameraRequest& request, const ServiceLimits& limits,
+                                   std::string_view field);
 
 }  // namespace bathyray

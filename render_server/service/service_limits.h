@@ -17,6 +17,13 @@ struct ServiceLimits {
   size_t max_scenes = 64;
   // gRPC send/receive limit for one message, bytes (scene uploads are the largest).
   int max_message_bytes = 256 << 20;
+  // Pixels of one camera frame, width x height (4096 x 4096).
+  uint64_t max_camera_pixels = 4096ull * 4096ull;
 };
+
+// Bytes of the largest camera result: raw RGB8, float32 depth and uint16 mask per
+// pixel, plus 1 MiB for the rest of the message. The service's message-size limit is
+// raised to at least this.
+constexpr uint64_t CameraMessageBytes(uint64_t pixels) { return pixels * 9 + (1u << 20); }
 
 }  // namespace bathyray

@@ -1,0 +1,216 @@
+// Camera frames per second over synthetic terrains, in one run:
+//   terrains: 501^2 vertices (0.5 M triangles) and 2001^2 (8 M), 0.5 m cells, rough seabed
+//   frames:   640 x 480 and 1280 x 960, an oblique forward view 8 m above the seabed
+//   stages:   render (cull, LOD, draw, finish), read-back, effects, encode (PNG, JPEG q90)
+//   baseline: the bare llvmpipe draw of the same mesh with a trivial shader, culled (same
+//             tiles and LOD as the water path) and with every triangle submitted
+//   threads:  two OSMesa contexts rendering in two threads of this process
+// Medians over BATHYRAY_CAMERA_BENCH_FRAMES frames (default 30) after 3 warm-up frames.
+// Run it under several LP_NUM_THREADS settings (llvmpipe reads it at start-up).
+// BATHYRAY_SHADERS=DIR takes the shaders from DIR; BATHYRAY_CAMERA_BENCH_QUICK=1 runs
+// only 1280 x 960 over 0.5 M triangles.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+#include <vector>
+
+#include "proto/frames.h"
+#include "proto/proto_conversions.h"
+#include "render_server/camera/camera_frame.h"
+
+namespace bathyray {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+std::shared_ptr<const Scene> Terrain(int n) {
+  SceneMesh seabed;
+  seabed.material = "sand";
+  seabed.mesh_W.vertices_m.reserve(static_cast<size_t>(n) * n);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      const double depth = 40.0 + 2.0 * std::sin(0.05 * r) * std::cos(0.07 * c) +
+                           0.3 * std::sin(1.3 * r + 0.7 * c);
+      seabed.mesh_W.vertices_m.emplace_back(0.5f * r, 0.5f * c, static_cast<float>(depth));
+    }
+  }
+  for (int r = 0; r + 1 < n; ++r) {
+    for (int c = 0; c + 1 < n; ++c) {
+      const uint32_t a = r * n + c, b = a + 1, d = a + n, e = d + 1;
+      seabed.mesh_W.triangles.push_back({a, d, b});
+      seabed.mesh_W.triangles.push_back({b, d, e});
+    }
+  }
+  std::vector<SceneMesh> meshes;
+  meshes.push_back(std::move(seabed));
+  return std::make_shared<Scene>("bench" + std::to_string(n), "bench", std::move(meshes), 0.0);
+}
+
+CameraParams Params(int width, int height, bool lamps, v1::ImageEncoding encoding) {
+  v1::CameraSpec spec;
+  Eigen::Matrix3d R_BC;  // optical z = body x, x = body y, y = body z
+  R_BC << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  ToProto(MakeTransform(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_BC)), spec.mutable_mount_body());
+  spec.set_width_px(static_cast<uint32_t>(width));
+  spec.set_height_px(static_cast<uint32_t>(height));
+  spec.set_horizontal_fov_deg(70.0);
+  spec.set_near_m(0.2);
+  spec.set_far_m(60.0);
+  spec.set_water_type("IB");
+  spec.set_encoding(encoding);
+  if (lamps) {
+    for (double y : {-0.4, 0.4}) {
+      v1::CameraLamp* lamp = spec.add_lamps();
+      lamp->mutable_position_body_m()->set_y(y);
+      lamp->mutable_direction_body()->set_x(1.0);
+      lamp->mutable_direction_body()->set_z(0.5);
+      lamp->set_cone_half_angle_rad(0.7);
+      lamp->set_intensity(30.0);
+    }
+  }
+  return MakeCameraParams(spec);
+}
+
+RigidTransform Pose(int n, int frame) {
+  const double centre = 0.25 * (n - 1);
+  // Seabed about 40 m deep: 8 m above it, pitched 30 deg down, turning slowly.
+  return MakeTransform({centre + 0.05 * frame, centre, 32.0},
+                       QuaternionFromRollPitchYaw({0.0, -0.52, 0.3 + 0.002 * frame}));
+}
+
+struct Row {
+  double render = 0, readback = 0, effects = 0, encode = 0, triangles = 0, tiles = 0;
+};
+
+Row WaterFrames(CameraContextPool& pool, const Scene& scene, int n, const CameraParams& base,
+                int frames) {
+  CameraParams params = base;
+  params.want_timing = true;
+  CameraFrameScratch scratch;
+  v1::CameraResult result;
+  std::vector<double> render, readback, effects, encode, triangles, tiles;
+  for (int i = -3; i < frames; ++i) {
+    RenderCameraFrame(pool, scene, Pose(n, i), params, 1, 0.0, &scratch, &result);
+    if (i < 0) continue;
+    render.push_back(result.timing().render_s());
+    readback.push_back(result.timing().readback_s());
+    effects.push_back(result.timing().effects_s());
+    encode.push_back(result.timing().encode_s());
+    triangles.push_back(static_cast<double>(result.timing().triangles_drawn()));
+    tiles.push_back(result.timing().tiles_drawn());
+  }
+  return {Median(render), Median(readback), Median(effects), Median(encode), Median(triangles),
+          Median(tiles)};
+}
+
+Row BareFrames(CameraContextPool& pool, const Scene& scene, int n, const CameraParams& params,
+               bool cull, int frames) {
+  const auto geometry = pool.Geometry(scene);
+  CameraFrameBuffers buffers;
+  std::vector<double> render, readback, triangles;
+  const auto lease = pool.Acquire();
+  for (int i = -3; i < frames; ++i) {
+    CameraDrawStats stats;
+    lease->renderer().Render(geometry, Pose(n, i) * params.X_BC, params, params.intrinsics,
+                             {CameraShading::kBare, cull}, &buffers, &stats);
+    if (i < 0) continue;
+    render.push_back(stats.render_s);
+    readback.push_back(stats.readback_s);
+    triangles.push_back(static_cast<double>(stats.triangles_drawn));
+  }
+  return {Median(render), Median(readback), 0, 0, Median(triangles), 0};
+}
+
+double TwoThreadFps(CameraContextPool& pool, const Scene& scene, int n, const CameraParams& params,
+                    int frames) {
+  auto worker = [&](int offset) {
+    CameraFrameScratch scratch;
+    v1::CameraResult result;
+    for (int i = 0; i < frames; ++i) {
+      RenderCameraFrame(pool, scene, Pose(n, 2 * i + offset), params, 1, 0.0, &scratch, &result);
+    }
+  };
+  worker(0);  // warm both contexts' caches
+  std::thread warm(worker, 1);
+  warm.join();
+  const auto t0 = Clock::now();
+  std::thread a(worker, 0), b(worker, 1);
+  a.join();
+  b.join();
+  return 2.0 * frames / Seconds(t0, Clock::now());
+}
+
+void Run() {
+  const char* env = std::getenv("BATHYRAY_CAMERA_BENCH_FRAMES");
+  const int frames = env ? std::max(3, std::atoi(env)) : 30;
+  const char* lp = std::getenv("LP_NUM_THREADS");
+  const char* shaders = std::getenv("BATHYRAY_SHADERS");
+  const char* quick = std::getenv("BATHYRAY_CAMERA_BENCH_QUICK");
+  CameraContextPool pool(LoadShaderSources(shaders ? shaders : ""), 2);
+  std::printf("camera_bench: %s, LP_NUM_THREADS=%s, %d frames per median\n",
+              pool.gl_renderer().c_str(), lp ? lp : "(default)", frames);
+  std::printf("%-8s %-9s %-12s %8s %8s %8s %8s %9s %8s %7s %9s\n", "terrain", "frame", "case",
+              "render", "readback", "effects", "encode", "tris", "tiles", "fps", "ratio");
+  for (const int n : {501, 2001}) {
+    if (quick && n != 501) continue;
+    const auto t_build = Clock::now();
+    const auto scene = Terrain(n);
+    (void)pool.Geometry(*scene);
+    const double build_s = Seconds(t_build, Clock::now());
+    const double mtris = 2.0 * (n - 1) * (n - 1) / 1e6;
+    std::printf("-- terrain %.1f M triangles (BVH + tiles built in %.1f s)\n", mtris, build_s);
+    for (const auto [w, h] : {std::pair{640, 480}, std::pair{1280, 960}}) {
+      if (quick && w != 1280) continue;
+      char label[16], frame[16];
+      std::snprintf(label, sizeof label, "%.1fM", mtris);
+      std::snprintf(frame, sizeof frame, "%dx%d", w, h);
+      const CameraParams sun_raw = Params(w, h, false, v1::IMAGE_ENCODING_RAW);
+      const Row bare = BareFrames(pool, *scene, n, sun_raw, true, frames);
+      const Row bare_all = BareFrames(pool, *scene, n, sun_raw, false, std::min(frames, 10));
+      const Row water = WaterFrames(pool, *scene, n, sun_raw, frames);
+      const Row lamps = WaterFrames(pool, *scene, n, Params(w, h, true, v1::IMAGE_ENCODING_RAW), frames);
+      const Row png = WaterFrames(pool, *scene, n, Params(w, h, false, v1::IMAGE_ENCODING_PNG), std::min(frames, 10));
+      const Row jpeg = WaterFrames(pool, *scene, n, Params(w, h, false, v1::IMAGE_ENCODING_JPEG), frames);
+      const double bare_s = bare.render + bare.readback;
+      auto print = [&](const char* name, const Row& r, double total_s) {
+        std::printf("%-8s %-9s %-12s %7.2fms %7.2fms %7.2fms %7.2fms %9.0f %8.0f %7.1f %9.2f\n",
+                    label, frame, name, 1e3 * r.render, 1e3 * r.readback, 1e3 * r.effects,
+                    1e3 * r.encode, r.triangles, r.tiles, 1.0 / total_s, total_s / bare_s);
+      };
+      print("bare-all", bare_all, bare_all.render + bare_all.readback);
+      print("bare-culled", bare, bare_s);
+      print("water-raw", water, water.render + water.readback + water.effects + water.encode);
+      print("water+lamps", lamps, lamps.render + lamps.readback + lamps.effects + lamps.encode);
+      print("water-png", png, png.render + png.readback + png.effects + png.encode);
+      print("water-jpeg90", jpeg, jpeg.render + jpeg.readback + jpeg.effects + jpeg.encode);
+      std::printf("%-8s %-9s %-12s two contexts in two threads: %.1f fps raw (one: %.1f)\n", label,
+                  frame, "threads", TwoThreadFps(pool, *scene, n, sun_raw, frames),
+                  1.0 / (water.render + water.readback + water.effects + water.encode));
+      std::fflush(stdout);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bathyray
+
+int main() {
+  try {
+    bathyray::Run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "camera_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
