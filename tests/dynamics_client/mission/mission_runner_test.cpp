@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "dynamics_client/sensors/default_specs.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
 
@@ -293,6 +294,38 @@ TEST(MissionRunnerDemoTest, RemusSurveyScenarioFliesItsLinesThroughItsFaults) {
       EXPECT_EQ(dvl[i][2], "0") << "t = " << t_s;
     }
   }
+}
+
+TEST(MissionRunnerCameraTest, ScenarioCameraFramesAreNumberedWithTheirTimesAndPoses) {
+  RunSetup setup = MakeOpenLoopRun(kSource + "/dynamics_client/vehicles/uris.yaml", 1.0,
+                                   {{"motor0", 800}, {"motor1", 800}},
+                                   kSource + "/terrains/flat_30m.asc");
+  v1::SensorConfig camera;
+  camera.set_name("cam");
+  camera.set_rate_hz(4.0);
+  *camera.mutable_camera() = DefaultCameraSpec();
+  camera.mutable_camera()->set_width_px(160);
+  camera.mutable_camera()->set_height_px(120);
+  camera.mutable_camera()->set_want_depth(true);
+  setup.vehicles[0].sensors.push_back(camera);
+  ValidateRunSetup(setup, "test");
+  const std::string out = ::testing::TempDir() + "mission_runner_camera";
+  std::filesystem::remove_all(out);
+  auto connection = RenderConnection::Open("");
+  const RunSummary summary = RunMission(setup, *connection, out);
+  EXPECT_EQ(summary.frames_failed, 0u) << summary.first_error;
+  const auto rows = ReadCsv(out + "/sensors/cam.csv");
+  ASSERT_EQ(rows.size(), 6u);  // header + t = 0, 0.25, 0.5, 0.75, 1
+  EXPECT_EQ(rows[0][0], "frame");
+  for (size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(std::stod(rows[i][1]), 0.25 * static_cast<double>(i - 1));
+    EXPECT_EQ(rows[i][2], "0");
+    const std::string file = rows[i][10];
+    EXPECT_TRUE(std::filesystem::exists(out + "/sensors/cam/" + file)) << file;
+  }
+  EXPECT_TRUE(std::filesystem::exists(out + "/sensors/cam/000004_depth.tiff"));
+  // The camera rides with the vehicle: its north coordinate grows as URIS surges.
+  EXPECT_GT(std::stod(rows[5][3]), std::stod(rows[1][3]));
 }
 
 TEST(MissionRunnerVehiclesTest, TwoVehiclesFlyTheirOwnCommandsIntoTheirOwnFolders) {
