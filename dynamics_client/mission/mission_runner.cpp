@@ -388,9 +388,7 @@ class VehicleRunner {
     return summary_;
   }
 
-  const VehicleModel& model() const { return model_; }
   uint64_t frames_faulted() const { return frames_faulted_; }
-  const VehicleSetup& setup() const { return setup_; }
 
  private:
   struct SensorSlot {
@@ -606,17 +604,11 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
   std::filesystem::create_directories(out_dir);
   const EnvironmentModel environment = MakeEnvironmentModel(scenario.environment());
   std::vector<std::unique_ptr<VehicleRunner>> vehicles;
-  std::vector<FaultTargetNames> targets;
   for (size_t i = 0; i < setup.vehicles.size(); ++i) {
     vehicles.push_back(
         std::make_unique<VehicleRunner>(setup.vehicles[i], i, scenario, environment, out_dir));
-    FaultTargetNames names;
-    names.vehicle = setup.vehicles[i].name;
-    for (const auto& t : vehicles.back()->model().thrusters) names.thrusters.push_back(t.name);
-    for (const auto& sensor : setup.vehicles[i].sensors) names.sensors.push_back(sensor.name());
-    targets.push_back(std::move(names));
   }
-  FaultSchedule faults(scenario.faults(), targets);
+  FaultSchedule faults(scenario.faults(), FaultTargets(setup));
   std::vector<FaultTransition> transitions;
 
   const Pacer pacer(scenario.pacing());

@@ -267,6 +267,14 @@ void ValidateRunSetup(const RunSetup& setup, const std::string& source) {
   } catch (const std::invalid_argument& e) {
     Fail(source, std::string("environment.") + e.what());
   }
+  try {
+    FaultSchedule schedule(s.faults(), FaultTargets(setup));
+  } catch (const std::invalid_argument& e) {
+    Fail(source, e.what());
+  }
+}
+
+std::vector<FaultTargetNames> FaultTargets(const RunSetup& setup) {
   std::vector<FaultTargetNames> targets;
   for (const VehicleSetup& v : setup.vehicles) {
     FaultTargetNames names;
@@ -275,11 +283,7 @@ void ValidateRunSetup(const RunSetup& setup, const std::string& source) {
     for (const auto& sensor : v.sensors) names.sensors.push_back(sensor.name());
     targets.push_back(std::move(names));
   }
-  try {
-    FaultSchedule schedule(s.faults(), targets);
-  } catch (const std::invalid_argument& e) {
-    Fail(source, e.what());
-  }
+  return targets;
 }
 
 std::map<std::string, double> ParseThrustList(const std::string& list) {

@@ -11,6 +11,7 @@
 #include "bathyray/v1/scenario.pb.h"
 #include "bathyray/v1/scene.pb.h"
 #include "bathyray/v1/vehicle.pb.h"
+#include "dynamics_client/mission/fault_schedule.h"
 
 namespace bathyray {
 
@@ -57,6 +58,10 @@ RunSetup MakeOpenLoopRun(const std::string& vehicle_path, double duration_s,
 // commands, sensor names and rates. Throws std::runtime_error naming `source` and the
 // field.
 void ValidateRunSetup(const RunSetup& setup, const std::string& source);
+
+// The names the scenario's fault schedule may target: per vehicle, its thrusters and
+// every sensor it carries in this run, in the run's order.
+std::vector<FaultTargetNames> FaultTargets(const RunSetup& setup);
 
 // Parses "NAME=VALUE[,NAME=VALUE...]" for `flag` (e.g. "--thrust", unit "rpm");
 // throws std::invalid_argument naming the flag and the bad item.
