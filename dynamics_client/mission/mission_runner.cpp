@@ -683,7 +683,9 @@ void WriteRunJson(const RunSetup& setup, const RunSummary& summary, const std::s
   std::string scenario_json;
   (void)google::protobuf::util::MessageToJsonString(setup.scenario, &scenario_json, options);
   nlohmann::ordered_json json;
-  json["scenario"] = nlohmann::ordered_json::parse(scenario_json);
+  // Protobuf prints map entries in hash order, which differs from run to run: parse
+  // into nlohmann::json, whose objects sort their keys, so the echo is the same bytes.
+  json["scenario"] = nlohmann::json::parse(scenario_json);
   nlohmann::ordered_json seeds;
   const uint64_t seed = setup.scenario.seed();
   seeds["scenario"] = seed;

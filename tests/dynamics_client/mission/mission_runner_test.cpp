@@ -90,9 +90,18 @@ TEST(MissionRunnerTest, SameRunSameBytes) {
   auto connection = RenderConnection::Open("");
   const std::string a = ::testing::TempDir() + "mission_runner_a";
   const std::string b = ::testing::TempDir() + "mission_runner_b";
-  RunMission(SurgeOverFlatSeabed(), *connection, a);
-  RunMission(SurgeOverFlatSeabed(), *connection, b);
-  for (const char* file : {"/trajectory.csv", "/sensors/downward.csv", "/sensors/downward.jsonl"}) {
+  // Several thruster commands: protobuf's map order must not reach run.json.
+  RunSetup setup = SurgeOverFlatSeabed();
+  for (const char* name : {"motor2", "motor3"}) {
+    (*setup.scenario.mutable_commands(0)->mutable_thruster_rpm())[name] = 10.0;
+  }
+  WriteRunJson(setup, RunMission(SurgeOverFlatSeabed(), *connection, a), a + "/run.json");
+  RunSetup copy;
+  copy.scenario.CopyFrom(setup.scenario);  // a new map, filled afresh
+  copy.vehicles = setup.vehicles;
+  WriteRunJson(copy, RunMission(SurgeOverFlatSeabed(), *connection, b), b + "/run.json");
+  for (const char* file : {"/trajectory.csv", "/sensors/downward.csv", "/sensors/downward.jsonl",
+                           "/run.json"}) {
     EXPECT_EQ(ReadFileBytes(a + file), ReadFileBytes(b + file)) << file;
   }
 }
