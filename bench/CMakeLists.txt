@@ -15,7 +15,8 @@ target_link_libraries(dynamics_bench PRIVATE bathyray::dynamics_client bathyray:
 target_compile_definitions(dynamics_bench PRIVATE BATHYRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(camera_bench camera_bench.cpp)
-target_link_libraries(camera_bench PRIVATE bathyray::render_server opencv_core)
+# benchmark: bench_suite.h (the shared terrain) includes its header.
+target_link_libraries(camera_bench PRIVATE bathyray::render_server opencv_core benchmark::benchmark)
 
 # The benchmark suite (scripts/bench.sh): the same workloads and rays in three binaries,
 # bench_suite.h. CGAL stays in its own translation unit.

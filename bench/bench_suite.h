@@ -91,13 +91,14 @@ inline TriangleMesh MakeTerrainMesh(int cells) {
   return mesh;
 }
 
-inline std::unique_ptr<Scene> MakeTerrainScene(TriangleMesh mesh_W) {
+// id: the scene id (caches such as the camera's GL uploads are keyed by it).
+inline std::unique_ptr<Scene> MakeTerrainScene(TriangleMesh mesh_W, std::string id = "bench") {
   SceneMesh seabed;
   seabed.material = "sand";
   seabed.mesh_W = std::move(mesh_W);
   std::vector<SceneMesh> meshes;
   meshes.push_back(std::move(seabed));
-  return std::make_unique<Scene>("bench", "bench", std::move(meshes), 0.0);
+  return std::make_unique<Scene>(std::move(id), "bench", std::move(meshes), 0.0);
 }
 
 // X_WB of the sonar's vehicle over the centre of an n-cell terrain.

@@ -18,6 +18,7 @@
 
 #include "proto/frames.h"
 #include "proto/proto_conversions.h"
+#include "bench/bench_suite.h"
 #include "render_server/camera/camera_frame.h"
 
 namespace bathyray {
@@ -34,27 +35,9 @@ double Median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+// The suite's terrain (bench_suite.h), n x n vertices.
 std::shared_ptr<const Scene> Terrain(int n) {
-  SceneMesh seabed;
-  seabed.material = "sand";
-  seabed.mesh_W.vertices_m.reserve(static_cast<size_t>(n) * n);
-  for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) {
-      const double depth = 40.0 + 2.0 * std::sin(0.05 * r) * std::cos(0.07 * c) +
-                           0.3 * std::sin(1.3 * r + 0.7 * c);
-      seabed.mesh_W.vertices_m.emplace_back(0.5f * r, 0.5f * c, static_cast<float>(depth));
-    }
-  }
-  for (int r = 0; r + 1 < n; ++r) {
-    for (int c = 0; c + 1 < n; ++c) {
-      const uint32_t a = r * n + c, b = a + 1, d = a + n, e = d + 1;
-      seabed.mesh_W.triangles.push_back({a, d, b});
-      seabed.mesh_W.triangles.push_back({b, d, e});
-    }
-  }
-  std::vector<SceneMesh> meshes;
-  meshes.push_back(std::move(seabed));
-  return std::make_shared<Scene>("bench" + std::to_string(n), "bench", std::move(meshes), 0.0);
+  return bench::MakeTerrainScene(bench::MakeTerrainMesh(n), "bench" + std::to_string(n));
 }
 
 CameraParams Params(int width, int height, bool lamps, v1::ImageEncoding encoding) {

@@ -13,55 +13,26 @@
 #include "proto/proto_conversions.h"
 #include "render_server/acoustic/multibeam.h"
 #include "render_server/acoustic/side_scan.h"
+#include "bench/bench_suite.h"
 
 namespace bathyray {
 namespace {
 
+// The suite's terrain, pose and signal (bench_suite.h), at BATHYRAY_BENCH_CELLS cells.
+int BenchCells() {
+  const char* env = std::getenv("BATHYRAY_BENCH_CELLS");
+  return env ? std::max(16, std::atoi(env)) : 2001;
+}
+
 const Scene& BenchScene() {
-  static const std::unique_ptr<Scene> scene = [] {
-    const char* env = std::getenv("BATHYRAY_BENCH_CELLS");
-    const int n = env ? std::max(16, std::atoi(env)) : 2001;
-    SceneMesh seabed;
-    seabed.material = "sand";
-    seabed.mesh_W.vertices_m.reserve(static_cast<size_t>(n) * n);
-    for (int r = 0; r < n; ++r) {
-      for (int c = 0; c < n; ++c) {
-        const double depth = 40.0 + 2.0 * std::sin(0.05 * r) * std::cos(0.07 * c) +
-                             0.3 * std::sin(1.3 * r + 0.7 * c);
-        seabed.mesh_W.vertices_m.emplace_back(0.5f * r, 0.5f * c, static_cast<float>(depth));
-      }
-    }
-    seabed.mesh_W.triangles.reserve(2ull * (n - 1) * (n - 1));
-    for (int r = 0; r + 1 < n; ++r) {
-      for (int c = 0; c + 1 < n; ++c) {
-        const uint32_t a = r * n + c, b = a + 1, d = a + n, e = d + 1;
-        seabed.mesh_W.triangles.push_back({a, d, b});
-        seabed.mesh_W.triangles.push_back({b, d, e});
-      }
-    }
-    std::vector<SceneMesh> meshes;
-    meshes.push_back(std::move(seabed));
-    return std::make_unique<Scene>("bench", "bench", std::move(meshes), 0.0);
-  }();
+  static const std::unique_ptr<Scene> scene =
+      bench::MakeTerrainScene(bench::MakeTerrainMesh(BenchCells()));
   return *scene;
 }
 
-RigidTransform Pose() {
-  const double centre = 0.25 * 2000;
-  return MakeTransform({centre, centre, 20.0}, QuaternionFromRollPitchYaw({0.01, 0.02, 0.3}));
-}
+RigidTransform Pose() { return bench::SuitePose(BenchCells()); }
 
-v1::SonarSignalSpec Signal() {
-  v1::SonarSignalSpec s;
-  s.set_frequency_hz(400e3);
-  s.set_source_level_db(210.0);
-  s.set_tvg("40log");
-  s.set_noise_floor_db(50.0);
-  s.set_speckle(true);
-  s.set_quantisation_min_db(80.0);
-  s.set_quantisation_max_db(200.0);
-  return s;
-}
+v1::SonarSignalSpec Signal() { return bench::SuiteSignal(); }
 
 SideScanParams SideScanCase() {
   v1::SideScanSpec spec;
