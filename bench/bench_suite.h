@@ -347,4 +347,21 @@ inline std::string BenchName(std::string_view workload, std::string_view impl, i
          "/cells:" + std::to_string(cells);
 }
 
+// main() of a suite binary: parses Google Benchmark's and the suite's flags, calls
+// register_all(flags) (which may throw to report a bad flag or set-up failure, exit 2),
+// runs the benchmarks.
+template <typename RegisterAll>
+int SuiteMain(int argc, char** argv, const char* binary, RegisterAll&& register_all) {
+  benchmark::Initialize(&argc, argv);
+  try {
+    register_all(ParseSuiteFlags(argc, argv));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", binary, e.what());
+    return 2;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
+
 }  // namespace bathyray::bench

@@ -170,14 +170,5 @@ void RegisterAll(const SuiteFlags& flags) {
 }  // namespace bathyray::bench
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  try {
-    bathyray::bench::RegisterAll(bathyray::bench::ParseSuiteFlags(argc, argv));
-  } catch (const std::exception& e) {
-    std::cerr << "cgal_baseline_bench: " << e.what() << "\n";
-    return 2;
-  }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return bathyray::bench::SuiteMain(argc, argv, "cgal_baseline_bench", bathyray::bench::RegisterAll);
 }

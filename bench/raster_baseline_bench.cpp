@@ -362,19 +362,10 @@ void RegisterAll(const SuiteFlags& flags) {
 }  // namespace bathyray::bench
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  try {
-    const bathyray::bench::SuiteFlags flags = bathyray::bench::ParseSuiteFlags(argc, argv);
-    benchmark::AddCustomContext("gl_renderer",
-                                bathyray::bench::Raster().context().renderer());
-    benchmark::AddCustomContext("lp_threads",
-                                std::to_string(bathyray::bench::LlvmpipeThreads()));
+  return bathyray::bench::SuiteMain(argc, argv, "raster_baseline_bench",
+                                    [](const bathyray::bench::SuiteFlags& flags) {
+    benchmark::AddCustomContext("gl_renderer", bathyray::bench::Raster().context().renderer());
+    benchmark::AddCustomContext("lp_threads", std::to_string(bathyray::bench::LlvmpipeThreads()));
     bathyray::bench::RegisterAll(flags);
-  } catch (const std::exception& e) {
-    std::cerr << "raster_baseline_bench: " << e.what() << "\n";
-    return 1;
-  }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  });
 }
