@@ -29,7 +29,12 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(prometheus-cpp CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+# Importers of NEPTUNE and SubSim files (dynamics_client/import): VRML97, meshes, XML.
+find_package(Coin CONFIG REQUIRED)
+find_package(assimp REQUIRED)
+find_package(pugixml REQUIRED)
 find_program(BATHYRAY_PROTOC protoc REQUIRED)
 find_program(BATHYRAY_GRPC_CPP_PLUGIN grpc_cpp_plugin REQUIRED)
 

@@ -29,3 +29,11 @@ target_link_libraries(cgal_baseline_bench PRIVATE bathyray::render_server CGAL::
 add_executable(raster_baseline_bench raster_baseline_bench.cpp)
 target_link_libraries(raster_baseline_bench PRIVATE bathyray::render_server PkgConfig::OSMESA
   benchmark::benchmark bathyray::warnings)
+
+# Load generator for the render farm (issue 6): RenderStream load on servers it is given
+# or spawns, in-process, or direct; scripts/load_bench.sh, tests/e2e/soak.sh.
+add_executable(load_bench load_bench.cpp)
+target_link_libraries(load_bench PRIVATE bathyray::render_server
+  opencv_core benchmark::benchmark CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
+  bathyray::warnings)
+add_dependencies(load_bench render_server)

@@ -119,17 +119,23 @@ inline v1::SonarSignalSpec SuiteSignal() {
   return s;
 }
 
-inline EchoSounderParams EchoCase(const Workload& w) {
-  EchoSounderParams p;
-  p.X_BS = MakeTransform(Eigen::Vector3d::Zero(), QuaternionFromRollPitchYaw({0, -M_PI / 2, 0}));
-  p.cone_half_angle_rad = 3.0 * M_PI / 180.0;
-  p.max_range_m = 200.0;
-  p.range_resolution_m = 0.05;
-  p.ray_count = w.rays_per_beam;
-  return p;
+// The workloads' specs as a client sends them (load_bench); the *Case functions below
+// turn them into renderer parameters.
+inline v1::EchoSounderSpec EchoSpecCase(const Workload& w) {
+  v1::EchoSounderSpec spec;
+  *spec.mutable_mount_body() = MakePoseProto(Eigen::Vector3d::Zero(), {0.0, -M_PI / 2, 0.0});
+  spec.set_cone_half_angle_rad(3.0 * M_PI / 180.0);
+  spec.set_max_range_m(200.0);
+  spec.set_range_resolution_m(0.05);
+  spec.set_ray_count(w.rays_per_beam);
+  return spec;
 }
 
-inline SideScanParams SideScanCase(const Workload& w) {
+inline EchoSounderParams EchoCase(const Workload& w) {
+  return MakeEchoSounderParams(EchoSpecCase(w));
+}
+
+inline v1::SideScanSpec SideScanSpecCase(const Workload& w) {
   v1::SideScanSpec spec;
   spec.mutable_port()->set_depression_angle_rad(0.26);
   spec.mutable_starboard()->set_depression_angle_rad(0.26);
@@ -139,10 +145,14 @@ inline SideScanParams SideScanCase(const Workload& w) {
   spec.mutable_across_track()->set_beamwidth_rad(0.87);
   spec.set_rays_per_sample(w.rays_per_beam);
   *spec.mutable_signal() = SuiteSignal();
-  return MakeSideScanParams(spec);
+  return spec;
 }
 
-inline MultibeamParams MultibeamCase(const Workload& w) {
+inline SideScanParams SideScanCase(const Workload& w) {
+  return MakeSideScanParams(SideScanSpecCase(w));
+}
+
+inline v1::MultibeamSpec MultibeamSpecCase(const Workload& w) {
   v1::MultibeamSpec spec;
   *spec.mutable_mount_body() = MakePoseProto(Eigen::Vector3d::Zero(), {0.0, -M_PI / 2, 0.0});
   spec.set_beam_count(w.beams);
@@ -153,7 +163,11 @@ inline MultibeamParams MultibeamCase(const Workload& w) {
   spec.set_max_range_m(60.0);
   spec.set_range_resolution_m(0.05);
   *spec.mutable_signal() = SuiteSignal();
-  return MakeMultibeamParams(spec);
+  return spec;
+}
+
+inline MultibeamParams MultibeamCase(const Workload& w) {
+  return MakeMultibeamParams(MultibeamSpecCase(w));
 }
 
 // Renders one ping of the workload with our renderer; returns the rays it traced.

@@ -9,6 +9,7 @@ file(GLOB_RECURSE BATHYRAY_CLIENT_SRCS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/guidance/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/transport/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/import/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cmd/*.cpp)
 list(FILTER BATHYRAY_CLIENT_SRCS EXCLUDE REGEX ".*/cmd/dynamics_client_main\\.cpp$")
 
@@ -17,7 +18,7 @@ add_library(bathyray::dynamics_client ALIAS bathyray_dynamics_client)
 target_link_libraries(bathyray_dynamics_client
   PUBLIC bathyray::proto
   PRIVATE bathyray::render_server CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
-          opencv_core opencv_imgcodecs
+          opencv_core opencv_imgcodecs opencv_imgproc Coin::Coin assimp::assimp pugixml::pugixml
           bathyray::warnings)
 target_compile_definitions(bathyray_dynamics_client PRIVATE
   BATHYRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -11,7 +11,8 @@ add_library(bathyray::render_server ALIAS bathyray_render_server)
 target_link_libraries(bathyray_render_server
   PUBLIC bathyray::proto embree grpc++_reflection
   PRIVATE CGAL::CGAL opencv_core opencv_imgcodecs yaml-cpp Threads::Threads bathyray::warnings
-          PkgConfig::OSMESA opencv_imgproc opencv_calib3d)
+          PkgConfig::OSMESA opencv_imgproc opencv_calib3d
+          prometheus-cpp::core prometheus-cpp::pull OpenSSL::Crypto)
 # Camera shaders are read at start-up; the default is the source tree's shaders/ folder
 # (render_server --shaders DIR overrides it).
 target_compile_definitions(bathyray_render_server

@@ -18,6 +18,11 @@ PACKAGES=(
   libcli11-dev                        # command lines
   libssl-dev                          # SHA-256 scene content hashes
   gnuplot-nox                         # benchmark report plots (scripts/bench.sh)
+  prometheus-cpp-dev                  # render_server --metrics-port (Prometheus text format)
+  clang libclang-rt-14-dev            # libFuzzer targets (tests/fuzz, scripts/fuzz.sh)
+  libcoin-dev                         # VRML97 worlds of NEPTUNE (dynamics_client import)
+  libassimp-dev                       # MilkShape .ms3d and other meshes of SubSim
+  libpugixml-dev                      # SubSim XML files
 )
 
 SUDO=""

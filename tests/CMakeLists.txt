@@ -35,17 +35,31 @@ endfunction()
 
 bathyray_add_test_binary(proto_tests proto bathyray::proto)
 bathyray_add_test_binary(render_server_tests render_server bathyray::render_server
-  CGAL::CGAL opencv_core opencv_imgcodecs bathyray_grpc_std_stubs)
+  CGAL::CGAL opencv_core opencv_imgcodecs bathyray_grpc_std_stubs OpenSSL::Crypto)
 bathyray_add_test_binary(dynamics_client_tests dynamics_client bathyray::dynamics_client
-  bathyray::render_server opencv_core opencv_imgcodecs)
+  bathyray::render_server opencv_core opencv_imgcodecs OpenSSL::Crypto)
 
 add_test(NAME e2e.remote_equals_embedded
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/remote_equals_embedded.sh
           $<TARGET_FILE:render_server> $<TARGET_FILE:dynamics_client> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.remote_equals_embedded PROPERTIES TIMEOUT 300)
 
+# The farm: three servers, one killed with SIGKILL mid-run; outputs identical to one
+# server's, and the restarted server takes work again.
+add_test(NAME e2e.farm_failover
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/farm_failover.sh
+          $<TARGET_FILE:render_server> $<TARGET_FILE:dynamics_client> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.farm_failover PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+
 # The benchmark report generator on a fixture and on one tiny real run of the suite.
 add_test(NAME bench.report_tiny
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_report_test.py
           --bin-dir $<TARGET_FILE_DIR:acoustic_suite_bench>)
 set_tests_properties(bench.report_tiny PROPERTIES TIMEOUT 120)
+
+# Soak: one render_server under 8 streams x window 4 (load_bench) for ~40 s; no request
+# may fail and its RSS must level off after the warm-up.
+add_test(NAME e2e.soak
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/soak.sh
+          $<TARGET_FILE:render_server> $<TARGET_FILE:load_bench>)
+set_tests_properties(e2e.soak PROPERTIES TIMEOUT 300)

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dynamics_client/cmd/import_command.h"
 #include "dynamics_client/cmd/render_command.h"
 #include "dynamics_client/mission/mission_runner.h"
 #include "dynamics_client/mission/run_setup.h"
@@ -57,8 +58,10 @@ void PrintSummary(const RunSetup& setup, const RunSummary& s, const RenderConnec
               static_cast<unsigned long long>(s.frames_failed),
               static_cast<unsigned long long>(s.frames_failed_by_faults),
               static_cast<unsigned long long>(s.frames_late));
-  if (s.stream_reconnects > 0) {
-    std::printf("  stream    reopened %llu times\n", static_cast<unsigned long long>(s.stream_reconnects));
+  if (s.stream_reconnects > 0 || s.frames_resent > 0) {
+    std::printf("  stream    reopened %llu times after a break, %llu frames sent again\n",
+                static_cast<unsigned long long>(s.stream_reconnects),
+                static_cast<unsigned long long>(s.frames_resent));
   }
   if (!s.first_error.empty()) std::printf("  error     %s\n", s.first_error.c_str());
   std::printf("  output    %s/{run.json,summary.json,trajectory.csv,sensors/}\n", out_dir.c_str());
@@ -76,8 +79,10 @@ int DynamicsClientMain(int argc, char** argv) {
   double duration_s = 0.0;
   double speedup = 0.0;
   CLI::App* run = app.add_subcommand("run", "fly a scenario, or an open-loop thruster command");
-  run->add_option("--scenario", scenario_path, "scenario file (YAML/JSON)")->check(CLI::ExistingFile);
-  run->add_option("--vehicle", vehicle_path, "vehicle file, for an open-loop run")->check(CLI::ExistingFile);
+  run->add_option("--scenario", scenario_path,
+                  "scenario file (YAML/JSON), SubSim .sub, or NEPTUNE project (folder, .MON, .UUV)")
+      ->check(CLI::ExistingPath);
+  run->add_option("--vehicle", vehicle_path, "vehicle file (YAML/JSON, NEPTUNE .DYN/.UUV), for an open-loop run")->check(CLI::ExistingFile);
   run->add_option("--duration", duration_s, "open-loop run length, seconds");
   run->add_option("--thrust", thrust, "open-loop thruster speeds NAME=RPM[,NAME=RPM...]");
   run->add_option("--fin", fins, "open-loop fin angles NAME=DEG[,NAME=DEG...] (REMUS: rudder, stern)");
@@ -90,6 +95,28 @@ int DynamicsClientMain(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   run->add_option("--server", server, "render servers HOST:PORT[,HOST:PORT...]; none = embedded");
   run->add_option("--out", out_dir, "output folder")->required();
+
+  ChannelSecurityOptions security;
+  size_t lanes = 0;
+  const auto add_farm_options = [&](CLI::App* command) {
+    command->add_option("--tls-ca", security.tls_ca_file,
+                        "PEM CA: connect with TLS and verify the servers against it")
+        ->check(CLI::ExistingFile);
+    command->add_option("--tls-cert", security.tls_cert_file,
+                        "PEM client certificate, for servers that require one")
+        ->check(CLI::ExistingFile);
+    command->add_option("--tls-key", security.tls_key_file, "PEM private key of --tls-cert")
+        ->check(CLI::ExistingFile);
+    command->add_option("--tls-server-name", security.tls_server_name,
+                        "name to verify in the server certificate (default: the host given)");
+    command->add_option("--token-file", security.token_file,
+                        "file holding the servers' shared token")
+        ->check(CLI::ExistingFile);
+  };
+  add_farm_options(run);
+  run->add_option("--streams", lanes,
+                  "render streams kept open (default: two per server); frames are spread "
+                  "over them and re-sent elsewhere when a server is lost");
 
   RenderCommandOptions render_options;
   CLI::App* render = app.add_subcommand("render", "render one frame at one pose to JSON");
@@ -108,6 +135,9 @@ int DynamicsClientMain(int argc, char** argv) {
   render->add_option("--depth", render_options.depth_path,
                      "camera: depth image, .png (16-bit mm) or .tiff (float32 m)");
   render->add_option("--mask", render_options.mask_path, "camera: object-id mask, 16-bit .png");
+  add_farm_options(render);
+
+  ImportCommand import_command(app);
 
   try {
     app.parse(argc, argv);
@@ -116,6 +146,7 @@ int DynamicsClientMain(int argc, char** argv) {
   }
 
   try {
+    if (import_command.parsed()) return import_command.Run();
     if (*run) {
       RunSetup setup;
       if (!scenario_path.empty()) {
@@ -147,15 +178,15 @@ int DynamicsClientMain(int argc, char** argv) {
         }
         setup.scenario.mutable_pacing()->set_speedup(speedup);
       }
-      auto connection = RenderConnection::Open(server);
-      const RunSummary summary = RunMission(setup, *connection, out_dir);
+      auto connection = RenderConnection::Open(server, security);
+      const RunSummary summary = RunMission(setup, *connection, out_dir, lanes);
       WriteSummaryJson(summary, (std::filesystem::path(out_dir) / "summary.json").string());
       WriteRunJson(setup, summary, (std::filesystem::path(out_dir) / "run.json").string());
       PrintSummary(setup, summary, *connection, out_dir);
       // Frames failed on purpose by the scenario's fault schedule are not a failure.
       return summary.frames_failed == summary.frames_failed_by_faults ? 0 : 1;
     }
-    auto connection = RenderConnection::Open(server);
+    auto connection = RenderConnection::Open(server, security);
     RunRenderCommand(render_options, *connection);
     std::printf("dynamics_client: wrote %s\n", render_options.out_path.c_str());
     return 0;

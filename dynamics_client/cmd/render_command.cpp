@@ -3,6 +3,7 @@
 #include <google/protobuf/util/json_util.h>
 
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -84,6 +85,16 @@ void FillContext(const std::string& scene_id, const v1::Pose& pose, uint64_t see
 
 }  // namespace
 
+namespace {
+
+// Every call carries the farm's token and a deadline.
+void PrepareCall(const RenderConnection& connection, grpc::ClientContext* context) {
+  connection.PrepareContext(context);
+  context->set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(120));
+}
+
+}  // namespace
+
 void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& connection) {
   if (options.sensor != "echo" && options.sensor != "sss" && options.sensor != "mbes" &&
       options.sensor != "camera") {
@@ -119,19 +130,36 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   v1::LoadSceneRequest load;
   *load.mutable_scene() = LoadSceneFile(options.scene_path);
   v1::SceneInfo info;
-  {
+  const auto load_scene = [&] {
     grpc::ClientContext context;
+    PrepareCall(connection, &context);
     const grpc::Status status = connection.stub().LoadScene(&context, load, &info);
     if (!status.ok()) throw std::runtime_error(StatusText("LoadScene", status));
-  }
-
-  grpc::ClientContext context;
+  };
+  load_scene();
+  // With several servers, round_robin may send the frame to one that lacks the scene
+  // (NOT_FOUND): load it there too and ask again; consecutive calls go to different
+  // servers, so 2 x servers + 1 attempts reach one that holds it.
+  const auto call = [&](auto&& rpc) {
+    const size_t attempts = 2 * connection.server_count() + 1;
+    for (size_t attempt = 1;; ++attempt) {
+      grpc::ClientContext context;
+      PrepareCall(connection, &context);
+      const grpc::Status status = rpc(&context);
+      if (status.error_code() != grpc::StatusCode::NOT_FOUND || attempt >= attempts) {
+        return status;
+      }
+      load_scene();
+    }
+  };
   if (options.sensor == "echo") {
     v1::EchoSounderRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
     *request.mutable_spec() = SpecFor(DefaultEchoSounderSpec(), options.spec_path);
     v1::EchoSounderResult result;
-    const grpc::Status status = connection.stub().RenderEchoSounder(&context, request, &result);
+    const grpc::Status status = call([&](grpc::ClientContext* context) {
+      return connection.stub().RenderEchoSounder(context, request, &result);
+    });
     if (!status.ok()) throw std::runtime_error(StatusText("RenderEchoSounder", status));
     WriteJson(result, options.out_path);
   } else if (options.sensor == "sss") {
@@ -140,7 +168,9 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     *request.mutable_spec() = SpecFor(DefaultSideScanSpec(), options.spec_path);
     if (options.truth) request.mutable_spec()->set_ground_truth(true);
     v1::SideScanResult result;
-    const grpc::Status status = connection.stub().RenderSideScan(&context, request, &result);
+    const grpc::Status status = call([&](grpc::ClientContext* context) {
+      return connection.stub().RenderSideScan(context, request, &result);
+    });
     if (!status.ok()) throw std::runtime_error(StatusText("RenderSideScan", status));
     WriteJson(result, options.out_path);
   } else if (options.sensor == "camera") {
@@ -158,7 +188,9 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     if (!options.depth_path.empty()) request.mutable_spec()->set_want_depth(true);
     if (!options.mask_path.empty()) request.mutable_spec()->set_want_mask(true);
     v1::CameraResult result;
-    const grpc::Status status = connection.stub().RenderCamera(&context, request, &result);
+    const grpc::Status status = call([&](grpc::ClientContext* context) {
+      return connection.stub().RenderCamera(context, request, &result);
+    });
     if (!status.ok()) throw std::runtime_error(StatusText("RenderCamera", status));
     WriteImageBytes(result.image(), options.out_path);
     if (!options.depth_path.empty()) {
@@ -172,7 +204,9 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     FillContext(info.scene_id(), pose, options.seed, &request);
     *request.mutable_spec() = SpecFor(DefaultMultibeamSpec(), options.spec_path);
     v1::MultibeamResult result;
-    const grpc::Status status = connection.stub().RenderMultibeam(&context, request, &result);
+    const grpc::Status status = call([&](grpc::ClientContext* context) {
+      return connection.stub().RenderMultibeam(context, request, &result);
+    });
     if (!status.ok()) throw std::runtime_error(StatusText("RenderMultibeam", status));
     WriteJson(result, options.out_path);
   }

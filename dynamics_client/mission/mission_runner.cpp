@@ -31,6 +31,8 @@
 #include "dynamics_client/transport/frame_stream.h"
 #include "proto/proto_conversions.h"
 #include "proto/random.h"
+#include "render_server/scene/scene_builder.h"
+#include "render_server/scene/scene_bundle.h"
 
 namespace bathyray {
 namespace {
@@ -503,18 +505,15 @@ class VehicleRunner {
   VehicleSummary summary_;
 };
 
-std::string LoadScene(const RunSetup& setup, RenderConnection& connection) {
-  grpc::ClientContext context;
-  v1::LoadSceneRequest request;
-  *request.mutable_scene() = setup.scene;
-  v1::SceneInfo info;
-  const grpc::Status status = connection.stub().LoadScene(&context, request, &info);
-  if (!status.ok()) {
-    throw std::runtime_error("LoadScene on " + connection.description() + " failed (" +
-                             std::to_string(status.error_code()) + "): " +
-                             status.error_message());
-  }
-  return info.scene_id();
+// The run's scene as the frame lanes upload it to any server that lacks it. The id
+// is the content hash every server computes, so no server is asked for it.
+std::shared_ptr<const SceneBundle> MakeSceneBundle(const RunSetup& setup) {
+  const std::string error = ValidateSceneDescription(setup.scene);
+  if (!error.empty()) throw std::runtime_error("scene: " + error);
+  auto bundle = std::make_shared<SceneBundle>();
+  bundle->scene_id = ComputeSceneId(setup.scene);
+  bundle->chunks = ChunkSceneBundle(setup.scene, bundle->scene_id);
+  return bundle;
 }
 
 nlohmann::ordered_json Ned(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
@@ -586,12 +585,13 @@ uint64_t SensorSeed(uint64_t scenario_seed, size_t vehicle_index, size_t sensor_
 }
 
 RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
-                      const std::string& out_dir) {
+                      const std::string& out_dir, size_t lanes) {
   const auto wall_start = std::chrono::steady_clock::now();
   const v1::Scenario& scenario = setup.scenario;
   RunSummary summary;
   summary.scenario_name = scenario.name();
-  summary.scene_id = LoadScene(setup, connection);
+  const std::shared_ptr<const SceneBundle> scene = MakeSceneBundle(setup);
+  summary.scene_id = scene->scene_id;
 
   const double dt_s = scenario.step_s() > 0.0 ? scenario.step_s() : kDefaultStepS;
   const auto steps = static_cast<uint64_t>(std::llround(scenario.duration_s() / dt_s));
@@ -624,6 +624,8 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
       if (sensor.has_camera()) stream_options.window = pacer.real_time() ? 32 : 8;
     }
   }
+  stream_options.scene = scene;
+  stream_options.lanes = lanes;
   FrameStream stream(connection, stream_options);
   const bool wait_for_rays = !pacer.real_time();
 
@@ -667,6 +669,8 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
   summary.frames_requested = sequence;
   for (const auto& vehicle : vehicles) summary.frames_failed_by_faults += vehicle->frames_faulted();
   summary.stream_reconnects = stream.reconnects();
+  summary.frames_resent = stream.resent();
+  summary.scene_uploads = stream.uploads();
   for (auto& vehicle : vehicles) summary.vehicles.push_back(vehicle->Finish());
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -67,6 +67,11 @@ struct RunSummary {
   uint64_t frames_failed_by_faults = 0;
   uint64_t frames_late = 0;
   uint64_t stream_reconnects = 0;
+  // Frames sent again after their stream broke; scene bundles uploaded to servers
+  // that lacked the scene. Printed, not written: they depend on the farm, the
+  // outputs do not.
+  uint64_t frames_resent = 0;
+  uint64_t scene_uploads = 0;
   std::string scene_id;
   std::string first_error;
   double wall_time_s = 0.0;  // not written to the JSON files
@@ -83,8 +88,9 @@ void WriteRunJson(const RunSetup& setup, const RunSummary& summary, const std::s
 // Throws std::runtime_error when the scene cannot be loaded or outputs not written;
 // frames that fail (bad request, lost server, scheduled outage) are logged with
 // their status and counted, and the run goes on.
+// lanes: render streams kept open (0: two per server).
 RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
-                      const std::string& out_dir);
+                      const std::string& out_dir, size_t lanes = 0);
 
 // The leading columns of every trajectory.csv; actuator state columns follow.
 inline constexpr const char* kTrajectoryCsvHeader =

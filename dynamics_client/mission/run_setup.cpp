@@ -9,6 +9,7 @@
 #include "dynamics_client/dynamics/vehicle_model.h"
 #include "dynamics_client/environment/environment_model.h"
 #include "dynamics_client/guidance/mission_controller.h"
+#include "dynamics_client/import/import_run.h"
 #include "dynamics_client/mission/fault_schedule.h"
 #include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/sensors/internal/internal_sensor.h"
@@ -156,6 +157,8 @@ std::string DefaultScenePath() {
 }
 
 RunSetup LoadScenarioRun(const std::string& scenario_path) {
+  // SubSim .sub files and NEPTUNE projects are converted in memory (dynamics_client/import).
+  if (IsImportableScenario(scenario_path)) return LoadImportedRun(scenario_path);
   RunSetup setup;
   LoadMessageFile(scenario_path, &setup.scenario);
   const v1::Scenario& s = setup.scenario;
@@ -163,7 +166,7 @@ RunSetup LoadScenarioRun(const std::string& scenario_path) {
   if (s.vehicles_size() == 0) {
     if (s.vehicle_file().empty()) Fail(scenario_path, "vehicle_file (or vehicles) must be set");
     VehicleSetup v;
-    LoadMessageFile(Resolve(base, s.vehicle_file()), &v.vehicle);
+    v.vehicle = LoadVehicleFileOrImport(Resolve(base, s.vehicle_file()));
     v.name = v.vehicle.name();
     v.initial_pose_ned = s.has_initial_pose_ned() ? s.initial_pose_ned() : DefaultStartPose();
     v.commands.assign(s.commands().begin(), s.commands().end());
@@ -189,7 +192,7 @@ RunSetup LoadScenarioRun(const std::string& scenario_path) {
       }
       if (run.vehicle_file().empty()) Fail(scenario_path, field + ".vehicle_file must be set");
       VehicleSetup v;
-      LoadMessageFile(Resolve(base, run.vehicle_file()), &v.vehicle);
+      v.vehicle = LoadVehicleFileOrImport(Resolve(base, run.vehicle_file()));
       v.name = run.name();
       v.out_subdir = "vehicles/" + run.name();
       v.initial_pose_ned = run.has_initial_pose_ned() ? run.initial_pose_ned() : DefaultStartPose();
@@ -212,7 +215,7 @@ RunSetup MakeOpenLoopRun(const std::string& vehicle_path, double duration_s,
                          const std::map<std::string, double>& fin_deg) {
   RunSetup setup;
   VehicleSetup v;
-  LoadMessageFile(vehicle_path, &v.vehicle);
+  v.vehicle = LoadVehicleFileOrImport(vehicle_path);
   v.name = v.vehicle.name();
   v.initial_pose_ned = DefaultStartPose();
   v1::CommandSegment command;

@@ -2,11 +2,13 @@
 
 #include <arpa/inet.h>
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "render_server/service/render_server_runner.h"
+#include "render_server/service/server_security.h"
 
 namespace bathyray {
 namespace {
@@ -66,24 +68,64 @@ std::string ChannelTargetForServers(const std::string& servers) {
   return target;
 }
 
-std::unique_ptr<RenderConnection> RenderConnection::Open(const std::string& servers) {
+std::string RenderServiceConfigJson() {
+  // Retries cover a call that failed before any response (a server that just died or
+  // is draining); frames in flight on a stream that breaks later are re-sent by
+  // FrameStream.
+  return R"({
+  "loadBalancingConfig": [{"round_robin": {}}],
+  "methodConfig": [{
+    "name": [{"service": "bathyray.v1.RenderService"}],
+    "retryPolicy": {
+      "maxAttempts": 4,
+      "initialBackoff": "0.05s",
+      "maxBackoff": "1s",
+      "backoffMultiplier": 2,
+      "retryableStatusCodes": ["UNAVAILABLE"]
+    }
+  }]
+})";
+}
+
+std::unique_ptr<RenderConnection> RenderConnection::Open(const std::string& servers,
+                                                         const ChannelSecurityOptions& security) {
   std::unique_ptr<RenderConnection> connection(new RenderConnection());
   const ServiceLimits limits;
+  connection->token_ = security.token_file.empty() ? std::string() : LoadToken(security.token_file);
   if (servers.empty()) {
     RenderServerOptions options;  // in-process only
     connection->embedded_ = std::make_unique<RenderServer>(options);
     connection->channel_ = connection->embedded_->InProcessChannel();
     connection->description_ = "embedded render service";
+    connection->token_.clear();
   } else {
-    grpc::ChannelArguments args = RenderChannelArguments(limits.max_message_bytes);
-    args.SetServiceConfigJSON(R"({"loadBalancingConfig": [{"round_robin": {}}]})");
+    grpc::ChannelArguments args =
+        RenderChannelArguments(static_cast<int>(CameraMessageBytes(limits.max_camera_pixels)));
+    args.SetServiceConfigJSON(RenderServiceConfigJson());
+    // A server that vanishes without closing its connections is noticed within ~15 s.
+    args.SetInt(GRPC_ARG_KEEPALIVE_TIME_MS, 10000);
+    args.SetInt(GRPC_ARG_KEEPALIVE_TIMEOUT_MS, 5000);
+    args.SetInt(GRPC_ARG_KEEPALIVE_PERMIT_WITHOUT_CALLS, 1);
+    // Reconnect quickly to a server that comes back.
+    args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS, 200);
+    args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, 2000);
+    ApplyChannelSecurityArgs(security, &args);
     const std::string target = ChannelTargetForServers(servers);
+    connection->server_count_ = Split(servers).size();
     connection->channel_ =
-        grpc::CreateCustomChannel(target, grpc::InsecureChannelCredentials(), args);
+        grpc::CreateCustomChannel(target, MakeChannelCredentials(security), args);
     connection->description_ = "render server(s) " + servers;
   }
   connection->stub_ = v1::RenderService::NewStub(connection->channel_);
   return connection;
+}
+
+void RenderConnection::PrepareContext(grpc::ClientContext* context) const {
+  AddCallToken(token_, context);
+}
+
+size_t RenderConnection::suggested_lanes() const {
+  return embedded() ? 1 : std::max<size_t>(2, 2 * server_count_);
 }
 
 RenderConnection::~RenderConnection() {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render_server/acoustic/render_stop.h"
+
 namespace bathyray {
 namespace {
 
@@ -46,13 +48,21 @@ void TraceAcousticRays(const EmbreeScene& bvh, const SonarSignal& signal,
                        double max_range_m, AcousticRayScratch* scratch, std::span<AcousticHit> hits) {
   if (signal.profile && origin_W.z() >= 0.0) {
     for (size_t i = 0; i < directions_W.size(); ++i) {
+      // A refracted ray is many chords: check more often than for straight rays.
+      if (i % (kRaysPerStopCheck / 16) == 0) CheckRenderStop();
       TraceRefracted(bvh, signal, origin_W, directions_W[i], max_range_m, &scratch->chords, &hits[i]);
     }
     return;
   }
   scratch->hits.resize(directions_W.size());
   const Eigen::Vector3f origin = origin_W.cast<float>();
-  bvh.IntersectFan(origin, directions_W, static_cast<float>(max_range_m), scratch->hits);
+  const std::span<RayHit> all_hits(scratch->hits);
+  for (size_t base = 0; base < directions_W.size(); base += kRaysPerStopCheck) {
+    CheckRenderStop();
+    const size_t count = std::min(kRaysPerStopCheck, directions_W.size() - base);
+    bvh.IntersectFan(origin, directions_W.subspan(base, count), static_cast<float>(max_range_m),
+                     all_hits.subspan(base, count));
+  }
   for (size_t i = 0; i < directions_W.size(); ++i) {
     const RayHit& h = scratch->hits[i];
     AcousticHit& out = hits[i];

@@ -5,6 +5,7 @@
 
 #include "proto/proto_conversions.h"
 #include "render_server/acoustic/range_bins.h"
+#include "render_server/acoustic/render_stop.h"
 #include "render_server/acoustic/cone_rays.h"
 #include "proto/random.h"
 
@@ -46,7 +47,14 @@ void RenderEchoSounder(const Scene& scene, const RigidTransform& X_WB,
     scratch->directions_W[i] = R_WS * scratch->directions_S[i];
   }
   scratch->hits.resize(scratch->directions_W.size());
-  scene.bvh().IntersectFan(p_WS_W, scratch->directions_W, max_range_m, scratch->hits);
+  const std::span<const Eigen::Vector3f> directions(scratch->directions_W);
+  const std::span<RayHit> hits(scratch->hits);
+  for (size_t base = 0; base < directions.size(); base += kRaysPerStopCheck) {
+    CheckRenderStop();
+    const size_t count = std::min(kRaysPerStopCheck, directions.size() - base);
+    scene.bvh().IntersectFan(p_WS_W, directions.subspan(base, count), max_range_m,
+                             hits.subspan(base, count));
+  }
 
   RayHit first;
   Eigen::Vector3f first_direction_W = Eigen::Vector3f::Zero();

@@ -1,4 +1,6 @@
 // render_server: the Bathyray render service on a TCP port.
+#include <malloc.h>
+
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +11,12 @@
 #include "render_server/service/render_server_runner.h"
 
 int main(int argc, char** argv) {
+  // Keep freed memory instead of returning it to the kernel: replies of a few MiB
+  // would otherwise touch fresh pages every time (10-13 us per 4 KiB page here,
+  // 77 MB/s instead of 2 GB/s for a 1 MiB reply).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_TOP_PAD, 64 << 20);
   CLI::App app{"Bathyray render server: sonar and camera frames over gRPC, no GPU."};
   bathyray::RenderServerOptions options;
   options.listen_address = "127.0.0.1:50051";
@@ -18,7 +26,43 @@ int main(int argc, char** argv) {
                  "host:port to listen on (default loopback only; 0.0.0.0:PORT for a LAN; "
                  "port 0 picks a free one)")
       ->capture_default_str();
-  app.add_option("--threads", options.threads, "request threads (0 = one per core)")
+  app.add_option("--threads", options.threads,
+                 "render worker threads (0 = one per core); gRPC's threads only hand over")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--queue", options.max_queued,
+                 "requests waiting for a worker, all calls together; beyond it unary calls get "
+                 "RESOURCE_EXHAUSTED and streams wait (flow control)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--stream-window", options.stream_window,
+                 "requests read from one stream and not yet answered")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  uint64_t scene_cache_mb = options.scene_cache_bytes >> 20;
+  app.add_option("--scene-cache-mb", scene_cache_mb,
+                 "memory bound of the scene cache; least recently used scenes are evicted")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  int metrics_port = -1;
+  app.add_option("--metrics-port", metrics_port,
+                 "serve Prometheus metrics on http://HOST:PORT/metrics (HOST of --listen; "
+                 "0 picks a free port)")
+      ->check(CLI::Range(0, 65535));
+  app.add_option("--tls-cert", options.security.tls_cert_file, "PEM server certificate (TLS)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--tls-key", options.security.tls_key_file, "PEM private key of --tls-cert")
+      ->check(CLI::ExistingFile);
+  app.add_option("--tls-client-ca", options.security.tls_client_ca_file,
+                 "PEM CA: require client certificates signed by it")
+      ->check(CLI::ExistingFile);
+  app.add_option("--token-file", options.security.token_file,
+                 "file holding a shared token that every call must carry as "
+                 "'authorization: Bearer TOKEN' (UNAUTHENTICATED otherwise)")
+      ->check(CLI::ExistingFile);
+  double drain_s = 30.0;
+  app.add_option("--drain-seconds", drain_s,
+                 "on SIGTERM/SIGINT, how long in-flight work may finish before it is cancelled")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--terrains", options.terrains_dir,
@@ -45,6 +89,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   options.limits.max_message_bytes = max_message_mb << 20;
+  options.scene_cache_bytes = scene_cache_mb << 20;
+  options.drain_timeout = std::chrono::milliseconds(static_cast<int64_t>(drain_s * 1000.0));
+  if (options.security.tls_cert_file.empty() != options.security.tls_key_file.empty()) {
+    std::fprintf(stderr, "render_server: --tls-cert and --tls-key go together\n");
+    return 2;
+  }
+  const std::string host = options.listen_address.substr(0, options.listen_address.rfind(':'));
+  if (metrics_port >= 0) options.metrics_address = host + ":" + std::to_string(metrics_port);
 
   // Signals are taken by a dedicated thread so that shutdown runs outside a handler.
   sigset_t signals;
@@ -60,8 +112,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "render_server: %s\n", e.what());
     return 1;
   }
-  const std::string host = options.listen_address.substr(0, options.listen_address.rfind(':'));
-  std::printf("render_server: listening on %s:%d\n", host.c_str(), server->port());
+  std::printf("render_server: listening on %s:%d (%d render workers)\n", host.c_str(),
+              server->port(), server->service().pool().threads());
+  if (server->metrics_port() > 0) {
+    std::printf("render_server: metrics on http://%s:%d/metrics\n", host.c_str(),
+                server->metrics_port());
+  }
   std::fflush(stdout);
   if (!port_file.empty()) {
     const std::string tmp = port_file + ".tmp";
@@ -72,8 +128,9 @@ int main(int argc, char** argv) {
   std::thread stopper([&] {
     int signal = 0;
     sigwait(&signals, &signal);
-    std::fprintf(stderr, "render_server: signal %d, shutting down\n", signal);
+    std::fprintf(stderr, "render_server: signal %d, draining\n", signal);
     server->Shutdown();
+    std::fprintf(stderr, "render_server: drained, exiting\n");
   });
   server->Wait();
   stopper.join();

@@ -32,6 +32,15 @@ struct Sidecar {
   int nodata_line = 0;
 };
 
+// yaml-cpp's messages quote the offending character raw; an error message must stay
+// UTF-8 (it travels in proto3 string fields), so anything but printable ASCII becomes '?'.
+std::string PrintableAscii(std::string text) {
+  for (char& c : text) {
+    if (!(c >= 0x20 && c < 0x7f)) c = '?';
+  }
+  return text;
+}
+
 // 1-based line of a YAML node, 0 when yaml-cpp has none (e.g. a missing node).
 int LineOf(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 0; }
 
@@ -57,7 +66,7 @@ Sidecar ParseSidecar(std::string_view yaml, std::string_view sidecar_name) {
   try {
     root = YAML::Load(std::string(yaml));
   } catch (const YAML::Exception& e) {
-    throw SceneError(sidecar_name, LineOf(e.mark), "YAML does not parse: " + e.msg);
+    throw SceneError(sidecar_name, LineOf(e.mark), "YAML does not parse: " + PrintableAscii(e.msg));
   }
   if (root.IsNull()) {
     throw SceneError(sidecar_name, "empty sidecar: it needs at least cell_size_m and elevation_scale_m");

@@ -5,6 +5,24 @@
 #include "proto/proto_conversions.h"
 
 namespace bathyray {
+namespace {
+
+uint64_t StringBytes(const std::string& s) {
+  // Short strings live inside the std::string object itself.
+  return s.capacity() > 15 ? s.capacity() + 1 : 0;
+}
+
+// Per geometry Embree copies the vertices (plus 16 bytes of padding) and indices.
+uint64_t MeshBytes(const SceneMesh& m) {
+  const uint64_t vertices = m.mesh_W.vertices_m.size(), triangles = m.mesh_W.triangles.size();
+  return StringBytes(m.name) + StringBytes(m.material) +
+         m.mesh_W.vertices_m.capacity() * sizeof(Eigen::Vector3f) +
+         m.mesh_W.triangles.capacity() * sizeof(std::array<uint32_t, 3>) +
+         vertices * 3 * sizeof(float) + 16 + triangles * 3 * sizeof(uint32_t) +
+         triangles * kEmbreeBvhBytesPerTriangle;
+}
+
+}  // namespace
 
 Scene::Scene(std::string scene_id, std::string name, std::vector<SceneMesh> meshes,
              double parse_time_s)
@@ -36,6 +54,11 @@ Scene::Scene(std::string scene_id, std::string name, std::vector<SceneMesh> mesh
     ToProto(Eigen::Vector3d(bounds.max()), info_.mutable_bounds_max_ned_m());
   }
   info_.set_build_time_s(parse_time_s + bvh_time_s);
+
+  memory_bytes_ = sizeof(Scene) + sizeof(EmbreeScene) +
+                  meshes_.capacity() * sizeof(SceneMesh) +
+                  object_ids.size() * sizeof(uint32_t) + info_.SpaceUsedLong();
+  for (const SceneMesh& m : meshes_) memory_bytes_ += MeshBytes(m);
 }
 
 }  // namespace bathyray

@@ -12,6 +12,14 @@
 
 namespace bathyray {
 
+// Embree's BVH bytes per triangle for our build settings (RTC_BUILD_QUALITY_HIGH,
+// RTC_SCENE_FLAG_ROBUST), beyond its vertex and index buffers. Measured once (Embree
+// 3.13.5, grid terrains of 0.125 to 3.9 M triangles, rtcSetDeviceMemoryMonitorFunction
+// and /proc/self/statm): Embree holds 72-85 B/triangle after the build, of which
+// 53-67 B are the BVH and the rest its buffer copies; RSS grew by 65-77 B/triangle.
+// A build briefly needs about 35 B/triangle more (Embree's peak: 105-118 B/triangle).
+inline constexpr uint64_t kEmbreeBvhBytesPerTriangle = 64;
+
 struct SceneMesh {
   uint32_t object_id = 0;  // 0 = seabed
   std::string name;
@@ -29,11 +37,16 @@ class Scene {
   const v1::SceneInfo& info() const { return info_; }
   const EmbreeScene& bvh() const { return *bvh_; }
   const std::vector<SceneMesh>& meshes() const { return meshes_; }
+  // Estimated bytes this scene holds: its meshes (vertices, indices, names), Embree's
+  // copies of them and the BVH (kEmbreeBvhBytesPerTriangle), and the info. Not counted:
+  // the camera's tiled geometry with its normals, which the camera caches separately.
+  uint64_t memory_bytes() const { return memory_bytes_; }
 
  private:
   std::vector<SceneMesh> meshes_;
   std::unique_ptr<EmbreeScene> bvh_;
   v1::SceneInfo info_;
+  uint64_t memory_bytes_ = 0;
 };
 
 }  // namespace bathyray

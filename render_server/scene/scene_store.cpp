@@ -1,43 +1,128 @@
 #include "render_server/scene/scene_store.h"
 
+#include <exception>
+
 #include "render_server/scene/scene_builder.h"
 
 namespace bathyray {
 
-SceneStore::SceneStore(std::filesystem::path terrains_dir, size_t max_scenes)
-    : terrains_dir_(std::move(terrains_dir)), max_scenes_(max_scenes) {}
+SceneStore::SceneStore(std::filesystem::path terrains_dir, size_t max_scenes, uint64_t max_bytes)
+    : terrains_dir_(std::move(terrains_dir)), max_scenes_(max_scenes), max_bytes_(max_bytes) {
+  if (max_scenes_ == 0) throw std::invalid_argument("SceneStore: max_scenes must be >= 1, got 0");
+  if (max_bytes_ == 0) throw std::invalid_argument("SceneStore: max_bytes must be >= 1, got 0");
+}
 
-std::shared_ptr<const Scene> SceneStore::Load(v1::SceneDescription scene) {
+std::shared_ptr<const Scene> SceneStore::Load(v1::SceneDescription scene,
+                                              const std::string& expected_id) {
   ResolveSceneFiles(terrains_dir_, &scene);
   const std::string error = ValidateSceneDescription(scene);
   if (!error.empty()) throw SceneInputError(error);
   const std::string id = ComputeSceneId(scene);
-  if (auto held = Find(id)) return held;
+  if (!expected_id.empty() && expected_id != id) {
+    throw SceneHashMismatch("scene_id", expected_id, id);
+  }
+
+  std::promise<std::shared_ptr<const Scene>> promise;
+  SceneFuture pending;
   {
-    std::shared_lock lock(mutex_);
-    if (scenes_.size() >= max_scenes_) {
-      throw SceneStoreFull("server holds its maximum of " + std::to_string(max_scenes_) +
-                           " scenes");
+    std::lock_guard lock(mutex_);
+    if (auto held = FindLocked(id)) return held;
+    auto it = building_.find(id);
+    if (it != building_.end()) {
+      pending = it->second;
+    } else {
+      building_.emplace(id, promise.get_future().share());
     }
   }
-  std::shared_ptr<const Scene> built = BuildScene(scene);
-  std::unique_lock lock(mutex_);
-  // A concurrent load of the same content may have won; either copy is the same.
-  return scenes_.emplace(id, std::move(built)).first->second;
+  if (pending.valid()) return pending.get();  // rethrows the builder's error
+
+  std::vector<std::string> evicted_ids;
+  std::shared_ptr<const Scene> built = BuildAndInsert(scene, id, &promise, &evicted_ids);
+  NotifyEvicted(evicted_ids);
+  return built;
+}
+
+std::shared_ptr<const Scene> SceneStore::BuildAndInsert(
+    const v1::SceneDescription& scene, const std::string& id,
+    std::promise<std::shared_ptr<const Scene>>* promise, std::vector<std::string>* evicted_ids) {
+  std::shared_ptr<const Scene> built;
+  try {
+    built = BuildScene(scene);
+    const uint64_t bytes = built->memory_bytes();
+    if (bytes > max_bytes_) {
+      throw SceneStoreFull("scene '" + id + "' needs " + std::to_string(bytes) +
+                           " bytes, more than the server's whole scene memory budget of " +
+                           std::to_string(max_bytes_) + " bytes");
+    }
+    std::lock_guard lock(mutex_);
+    while (!lru_.empty() &&
+           (bytes_held_ + bytes > max_bytes_ || scenes_.size() + 1 > max_scenes_)) {
+      auto victim = scenes_.find(lru_.back());
+      bytes_held_ -= victim->second.bytes;
+      evicted_ids->push_back(victim->first);
+      scenes_.erase(victim);
+      lru_.pop_back();
+    }
+    lru_.push_front(id);
+    scenes_.emplace(id, Entry{built, bytes, lru_.begin()});
+    bytes_held_ += bytes;
+    building_.erase(id);
+  } catch (...) {
+    {
+      std::lock_guard lock(mutex_);
+      building_.erase(id);
+    }
+    promise->set_exception(std::current_exception());
+    throw;
+  }
+  promise->set_value(built);
+  return built;
+}
+
+void SceneStore::NotifyEvicted(const std::vector<std::string>& evicted_ids) const {
+  if (evicted_ids.empty()) return;
+  std::function<void(const std::string&)> listener;
+  {
+    std::lock_guard lock(mutex_);
+    listener = eviction_listener_;
+  }
+  if (!listener) return;
+  for (const std::string& id : evicted_ids) listener(id);
+}
+
+std::shared_ptr<const Scene> SceneStore::FindLocked(const std::string& scene_id) const {
+  auto it = scenes_.find(scene_id);
+  if (it == scenes_.end()) return nullptr;
+  lru_.splice(lru_.begin(), lru_, it->second.lru_position);
+  return it->second.scene;
 }
 
 std::shared_ptr<const Scene> SceneStore::Find(const std::string& scene_id) const {
-  std::shared_lock lock(mutex_);
-  auto it = scenes_.find(scene_id);
-  return it == scenes_.end() ? nullptr : it->second;
+  std::lock_guard lock(mutex_);
+  return FindLocked(scene_id);
 }
 
 std::vector<v1::SceneInfo> SceneStore::List() const {
-  std::shared_lock lock(mutex_);
+  std::lock_guard lock(mutex_);
   std::vector<v1::SceneInfo> infos;
   infos.reserve(scenes_.size());
-  for (const auto& [id, scene] : scenes_) infos.push_back(scene->info());
+  for (const auto& [id, entry] : scenes_) infos.push_back(entry.scene->info());
   return infos;
+}
+
+uint64_t SceneStore::bytes_held() const {
+  std::lock_guard lock(mutex_);
+  return bytes_held_;
+}
+
+size_t SceneStore::size() const {
+  std::lock_guard lock(mutex_);
+  return scenes_.size();
+}
+
+void SceneStore::SetEvictionListener(std::function<void(const std::string& scene_id)> listener) {
+  std::lock_guard lock(mutex_);
+  eviction_listener_ = std::move(listener);
 }
 
 }  // namespace bathyray

@@ -1,21 +1,34 @@
-// The server's scenes, by id. Loading a scene whose content hash is already held
-// returns the held one.
+// The server's scene cache, content-addressed: scenes by id (the SHA-256 of their
+// content, ComputeSceneId), bounded by a count and a memory budget, evicted least
+// recently used first. Loading a scene whose id is held returns the held one; concurrent
+// loads of the same new content wait for one build.
 //
-// Thread safety: all methods may be called concurrently.
+// Eviction only drops the store's reference: a request still holding the scene's
+// shared_ptr keeps it alive, so bytes_held() counts what the store holds, not what the
+// process holds. Memory per scene is Scene::memory_bytes() (an estimate, see scene.h).
+//
+// Thread safety: all methods may be called concurrently. The eviction listener is
+// called outside the store's lock, on the thread whose Load evicted.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <future>
+#include <list>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <shared_mutex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "render_server/scene/scene.h"
+#include "render_server/scene/scene_bundle.h"
 
 namespace bathyray {
 
+// One scene needs more memory than the store's whole budget (RESOURCE_EXHAUSTED).
 class SceneStoreFull : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -23,21 +36,65 @@ class SceneStoreFull : public std::runtime_error {
 
 class SceneStore {
  public:
-  SceneStore(std::filesystem::path terrains_dir, size_t max_scenes);
+  // terrains_dir: where scene files given by name are read ("" = none). Holds at most
+  // max_scenes scenes and max_bytes of Scene::memory_bytes(). Throws
+  // std::invalid_argument when max_scenes or max_bytes is 0.
+  SceneStore(std::filesystem::path terrains_dir, size_t max_scenes,
+             uint64_t max_bytes = 4ull << 30);
 
-  // Resolves, validates, hashes and (if new) builds the scene. Throws the errors of
-  // scene_builder.h, SceneError from the file parsers, SceneStoreFull.
-  std::shared_ptr<const Scene> Load(v1::SceneDescription scene);
+  // Resolves, validates, hashes and (if new) builds the scene, evicting least recently
+  // used scenes to make room; a held scene becomes the most recently used. Throws the
+  // errors of scene_builder.h, SceneError from the file parsers, SceneHashMismatch when
+  // expected_id is not empty and differs from the computed id, SceneStoreFull when the
+  // scene alone is larger than max_bytes.
+  std::shared_ptr<const Scene> Load(v1::SceneDescription scene,
+                                    const std::string& expected_id = "");
 
-  // nullptr when the id is unknown.
+  // nullptr when the id is not held. A found scene becomes the most recently used.
   std::shared_ptr<const Scene> Find(const std::string& scene_id) const;
+  // Held scenes' infos, by id. Leaves the LRU order alone.
   std::vector<v1::SceneInfo> List() const;
 
+  // Sum of memory_bytes() of the held scenes; <= max_bytes() at all times.
+  uint64_t bytes_held() const;
+  // Number of held scenes; <= max_scenes().
+  size_t size() const;
+  uint64_t max_bytes() const { return max_bytes_; }
+  size_t max_scenes() const { return max_scenes_; }
+
+  // Called with each evicted scene's id, after the eviction, outside the lock. Replaces
+  // any earlier listener; an empty function removes it.
+  void SetEvictionListener(std::function<void(const std::string& scene_id)> listener);
+
  private:
+  struct Entry {
+    std::shared_ptr<const Scene> scene;
+    uint64_t bytes = 0;
+    std::list<std::string>::iterator lru_position;
+  };
+  using SceneFuture = std::shared_future<std::shared_ptr<const Scene>>;
+
+  // Requires mutex_. The held scene (now most recently used) or nullptr.
+  std::shared_ptr<const Scene> FindLocked(const std::string& scene_id) const;
+  // Builds the scene registered in building_ under id, inserts it (evicting to make
+  // room, the ids into *evicted_ids) and fulfils *promise with it or with the error.
+  std::shared_ptr<const Scene> BuildAndInsert(const v1::SceneDescription& scene,
+                                              const std::string& id,
+                                              std::promise<std::shared_ptr<const Scene>>* promise,
+                                              std::vector<std::string>* evicted_ids);
+  void NotifyEvicted(const std::vector<std::string>& evicted_ids) const;
+
   std::filesystem::path terrains_dir_;
   size_t max_scenes_;
-  mutable std::shared_mutex mutex_;
-  std::map<std::string, std::shared_ptr<const Scene>> scenes_;
+  uint64_t max_bytes_;
+  mutable std::mutex mutex_;
+  std::map<std::string, Entry> scenes_;
+  // Most recently used first. Find() reorders it, hence mutable.
+  mutable std::list<std::string> lru_;
+  uint64_t bytes_held_ = 0;
+  // Builds in progress, so concurrent loads of one scene share one build.
+  std::map<std::string, SceneFuture> building_;
+  std::function<void(const std::string&)> eviction_listener_;
 };
 
 }  // namespace bathyray

@@ -18,7 +18,9 @@ namespace bathyray {
 // content: the whole terrain file; sidecar_content: the heightmap's YAML sidecar, required
 // for .png and refused (it would be silently ignored) for the other formats.
 // Throws SceneError for an unsupported extension (the message lists the supported ones), a
-// sidecar where none belongs, and whatever the chosen reader throws.
+// sidecar where none belongs, a grid whose vertices would lie beyond the float range
+// (about 3.4e38 m: a huge cell size, corner, elevation or placement), and whatever the
+// chosen reader throws.
 TriangleMesh LoadTerrainMesh(std::string_view file_name, std::string_view content,
                              std::string_view sidecar_content, const GridPlacement& placement);
 

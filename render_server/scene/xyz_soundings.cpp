@@ -122,9 +122,16 @@ TriangleMesh TriangulateXyzSoundings(std::string_view content, std::string_view 
   points.reserve(soundings.size());
   for (const Sounding& s : soundings) {
     const uint32_t index = static_cast<uint32_t>(mesh.vertices_m.size());
-    mesh.vertices_m.emplace_back(static_cast<float>(s.northing_m - placement.origin_northing_m),
-                                 static_cast<float>(s.easting_m - placement.origin_easting_m),
-                                 static_cast<float>(-s.elevation_m));
+    const Eigen::Vector3d p_W(s.northing_m - placement.origin_northing_m, s.easting_m - placement.origin_easting_m,
+                              -s.elevation_m);
+    // Finite doubles, but a vertex is a float: refuse what would become an infinite one.
+    if (!(p_W.cwiseAbs().maxCoeff() <= std::numeric_limits<float>::max())) {
+      throw SceneError(file_name, s.line,
+                       "sounding at easting " + FormatNumber(s.easting_m) + ", northing " + FormatNumber(s.northing_m) +
+                           ", elevation " + FormatNumber(s.elevation_m) +
+                           " is beyond the float range of vertices from the scene origin");
+    }
+    mesh.vertices_m.push_back(p_W.cast<float>());
     // Triangulated in the (easting, northing) plane: counter-clockwise there is a normal up
     // in ENU, and (e, n, u) -> (n, e, -u) is a proper rotation, so it stays up in NED.
     points.emplace_back(Kernel::Point_2(s.easting_m, s.northing_m), index);

@@ -17,7 +17,8 @@ namespace bathyray {
 // triangle normals (v1 - v0) x (v2 - v0) point up (negative z). A sounding repeated with
 // the same elevation is kept once. file_name is only used in error messages.
 // Throws SceneError (with the line where one applies) for: a line without exactly three
-// values, a non-numeric or non-finite value, two soundings at the same horizontal
+// values, a non-numeric or non-finite value, a sounding that lies beyond the float range
+// of vertex coordinates (about 3.4e38 m) from the scene origin, two soundings at the same horizontal
 // position with different elevations (naming both lines), fewer than 3 distinct
 // soundings (an empty file), all soundings on one line.
 TriangleMesh TriangulateXyzSoundings(std::string_view content, std::string_view file_name,

@@ -10,6 +10,8 @@
 #include <grpcpp/health_check_service_interface.h>
 #include <grpcpp/resource_quota.h>
 
+#include "render_server/service/server_metrics.h"
+
 namespace bathyray {
 
 grpc::ChannelArguments RenderChannelArguments(int max_message_bytes) {
@@ -19,29 +21,58 @@ grpc::ChannelArguments RenderChannelArguments(int max_message_bytes) {
   return args;
 }
 
+namespace {
+
+RenderServiceOptions ServiceOptions(const RenderServerOptions& options, ServerMetrics* metrics) {
+  RenderServiceOptions service;
+  service.terrains_dir = options.terrains_dir;
+  service.limits = options.limits;
+  service.camera = options.camera;
+  service.worker_threads = options.threads;
+  service.max_queued = options.max_queued;
+  service.stream_window = options.stream_window;
+  service.scene_cache_bytes = options.scene_cache_bytes;
+  service.token = LoadToken(options.security.token_file);
+  service.metrics = metrics;
+  // One GL context per worker unless told otherwise.
+  if (service.camera.gl_contexts == 0) {
+    service.camera.gl_contexts =
+        options.threads > 0 ? options.threads
+                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  }
+  return service;
+}
+
+}  // namespace
+
 RenderServer::RenderServer(const RenderServerOptions& options)
-    : service_(options.terrains_dir, options.limits, options.camera),
+    : metrics_(std::make_unique<ServerMetrics>(options.metrics_address)),
+      service_(std::make_unique<RenderServiceImpl>(ServiceOptions(options, metrics_.get()))),
       // Large enough for the largest camera frame the limits allow.
       max_message_bytes_(static_cast<int>(std::min<uint64_t>(
           std::max<uint64_t>(static_cast<uint64_t>(options.limits.max_message_bytes),
                              CameraMessageBytes(options.limits.max_camera_pixels)),
-          static_cast<uint64_t>(std::numeric_limits<int>::max())))) {
+          static_cast<uint64_t>(std::numeric_limits<int>::max())))),
+      drain_timeout_(options.drain_timeout) {
   grpc::EnableDefaultHealthCheckService(true);
   // Server reflection (grpc.reflection.v1alpha), so grpc_cli and grpcurl can list and
   // call the service without the .proto files.
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  // gRPC's threads only read, hand over and write; the workers render. An open stream
+  // holds one thread, so allow many.
   builder.SetSyncServerOption(grpc::ServerBuilder::SyncServerOption::MIN_POLLERS, 1);
-  builder.SetSyncServerOption(grpc::ServerBuilder::SyncServerOption::MAX_POLLERS, threads);
+  builder.SetSyncServerOption(grpc::ServerBuilder::SyncServerOption::MAX_POLLERS, 4);
+  grpc::ResourceQuota quota("render_server");
+  quota.SetMaxThreads(512);
+  builder.SetResourceQuota(quota);
   builder.SetMaxReceiveMessageSize(max_message_bytes_);
   builder.SetMaxSendMessageSize(max_message_bytes_);
   if (!options.listen_address.empty()) {
-    builder.AddListeningPort(options.listen_address, grpc::InsecureServerCredentials(), &port_);
+    builder.AddListeningPort(options.listen_address, MakeServerCredentials(options.security),
+                             &port_);
   }
-  builder.RegisterService(&service_);
+  builder.RegisterService(service_.get());
   server_ = builder.BuildAndStart();
   if (!server_ || (!options.listen_address.empty() && port_ == 0)) {
     throw std::runtime_error("render_server: cannot listen on '" + options.listen_address + "'");
@@ -51,7 +82,10 @@ RenderServer::RenderServer(const RenderServerOptions& options)
     health->SetServingStatus(true);
     health->SetServingStatus("bathyray.v1.RenderService", true);
   }
+  metrics_->SetServing(true);
 }
+
+int RenderServer::metrics_port() const { return metrics_->port(); }
 
 RenderServer::~RenderServer() { Shutdown(); }
 
@@ -65,7 +99,9 @@ void RenderServer::Wait() { server_->Wait(); }
 void RenderServer::Shutdown() {
   if (!server_ || shut_down_.exchange(true)) return;
   if (auto* health = server_->GetHealthCheckService()) health->SetServingStatus(false);
-  server_->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(10));
+  metrics_->SetServing(false);
+  service_->StartDraining();
+  server_->Shutdown(std::chrono::system_clock::now() + drain_timeout_);
 }
 
 }  // namespace bathyray

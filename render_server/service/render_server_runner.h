@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -11,22 +12,38 @@
 #include <grpcpp/grpcpp.h>
 
 #include "render_server/service/render_service.h"
+#include "render_server/service/server_security.h"
 
 namespace bathyray {
+
+class ServerMetrics;
 
 struct RenderServerOptions {
   // host:port to listen on; empty means in-process only. Port 0 picks a free port.
   std::string listen_address;
-  // Request threads; 0 means one per core.
+  // Render worker threads; 0 means one per core. gRPC's own threads only hand over.
   int threads = 0;
   std::filesystem::path terrains_dir;
   ServiceLimits limits;
   CameraServiceOptions camera;
+  // Requests waiting for a worker, over all calls (beyond: RESOURCE_EXHAUSTED, or a
+  // stream waits).
+  size_t max_queued = 256;
+  // Requests read from one stream and not yet answered.
+  size_t stream_window = 32;
+  uint64_t scene_cache_bytes = 4ull << 30;
+  // "host:port" of the Prometheus /metrics endpoint; empty: none.
+  std::string metrics_address;
+  // TLS and the shared token (server_security.h).
+  ServerSecurityOptions security;
+  // How long Shutdown() lets in-flight calls finish before cancelling them.
+  std::chrono::milliseconds drain_timeout{30000};
 };
 
 class RenderServer {
  public:
-  // Throws std::runtime_error when the address cannot be bound.
+  // Throws std::runtime_error when the address cannot be bound or a TLS/token file is
+  // unusable (naming it).
   explicit RenderServer(const RenderServerOptions& options);
   ~RenderServer();
   RenderServer(const RenderServer&) = delete;
@@ -36,14 +53,21 @@ class RenderServer {
   std::shared_ptr<grpc::Channel> InProcessChannel();
   // The bound TCP port (0 when in-process only).
   int port() const { return port_; }
+  // The bound metrics port (0 when none).
+  int metrics_port() const;
   void Wait();
-  // Stops accepting calls and waits for in-flight ones (up to a deadline).
+  // Drains: health turns NOT_SERVING, streams stop taking requests and end with
+  // UNAVAILABLE once their in-flight frames are answered, no new calls are accepted;
+  // after drain_timeout what is left is cancelled.
   void Shutdown();
+  RenderServiceImpl& service() { return *service_; }
 
  private:
-  RenderServiceImpl service_;
+  std::unique_ptr<ServerMetrics> metrics_;
+  std::unique_ptr<RenderServiceImpl> service_;
   int port_ = 0;
   int max_message_bytes_ = 0;
+  std::chrono::milliseconds drain_timeout_;
   std::unique_ptr<grpc::Server> server_;
   std::atomic<bool> shut_down_{false};
 };

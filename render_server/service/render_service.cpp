@@ -1,31 +1,211 @@
 #include "render_server/service/render_service.h"
 
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "proto/proto_conversions.h"
 #include "render_server/acoustic/echo_sounder.h"
 #include "render_server/acoustic/multibeam.h"
+#include "render_server/acoustic/render_stop.h"
 #include "render_server/acoustic/side_scan.h"
 #include "render_server/camera/camera_frame.h"
 #include "render_server/scene/scene_builder.h"
+#include "render_server/scene/scene_bundle.h"
 #include "render_server/scene/scene_error.h"
 #include "render_server/service/request_validation.h"
+#include "render_server/service/server_metrics.h"
+#include "render_server/service/server_security.h"
 
 namespace bathyray {
+namespace {
+
+constexpr auto kPollInterval = std::chrono::milliseconds(50);
+
+std::string Prefixed(std::string_view field, const std::string& rest) {
+  std::string out(field);
+  if (!out.empty()) out += ".";
+  out += rest;
+  return out;
+}
+
+// The call's deadline on the steady clock (max when it has none).
+RenderStopCondition::Clock::time_point SteadyDeadline(const grpc::ServerContext& context) {
+  const auto deadline = context.deadline();
+  const auto now = std::chrono::system_clock::now();
+  if (deadline - now > std::chrono::hours(24 * 365)) {
+    return RenderStopCondition::Clock::time_point::max();
+  }
+  return RenderStopCondition::Clock::now() +
+         std::chrono::duration_cast<RenderStopCondition::Clock::duration>(deadline - now);
+}
+
+grpc::Status StoppedStatus(const RenderStopped& stopped) {
+  return grpc::Status(stopped.deadline_exceeded() ? grpc::StatusCode::DEADLINE_EXCEEDED
+                                                  : grpc::StatusCode::CANCELLED,
+                      std::string("render stopped between ray batches: ") + stopped.what());
+}
+
+const char* SensorName(const v1::RenderRequest& request) {
+  switch (request.sensor_case()) {
+    case v1::RenderRequest::kEchoSounder: return "echo_sounder";
+    case v1::RenderRequest::kSideScan: return "side_scan";
+    case v1::RenderRequest::kMultibeam: return "multibeam";
+    case v1::RenderRequest::kCamera: return "camera";
+    case v1::RenderRequest::SENSOR_NOT_SET: break;
+  }
+  return "none";
+}
+
+uint64_t RaysTraced(const v1::RenderResult& result) {
+  switch (result.sensor_case()) {
+    case v1::RenderResult::kEchoSounder: return result.echo_sounder().rays_traced();
+    case v1::RenderResult::kSideScan: return result.side_scan().rays_traced();
+    case v1::RenderResult::kMultibeam: return result.multibeam().rays_traced();
+    default: return 0;
+  }
+}
+
+// Maps the scene store's and the bundle assembler's errors to statuses.
+template <typename Body>
+grpc::Status SceneStatus(Body&& body) {
+  try {
+    return body();
+  } catch (const SceneFileMissing& e) {
+    return grpc::Status(grpc::StatusCode::NOT_FOUND, e.what());
+  } catch (const SceneStoreFull& e) {
+    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED, e.what());
+  } catch (const SceneBundleTooLarge& e) {
+    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED, e.what());
+  } catch (const SceneInputError& e) {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, e.what());
+  } catch (const SceneError& e) {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, e.what());
+  }
+}
+
+// Waits for a task handed to the pool (on the waiting thread's stack).
+struct Completion {
+  std::mutex mutex;
+  std::condition_variable done_cv;
+  bool done = false;
+  grpc::Status status;
+
+  void Finish(grpc::Status s) {
+    std::lock_guard lock(mutex);
+    status = std::move(s);
+    done = true;
+    done_cv.notify_all();
+  }
+};
+
+}  // namespace
+
+// One RenderStream call. The gRPC thread reads and hands frames to the pool; workers
+// file results in the outbox; a writer thread writes them in the order they finish,
+// so no worker ever waits on the network.
+struct RenderServiceImpl::StreamSession {
+  grpc::ServerContext* context = nullptr;
+  grpc::ServerReaderWriter<v1::RenderResult, v1::RenderRequest>* stream = nullptr;
+  std::mutex mutex;
+  std::condition_variable changed;
+  // Read and not yet written (queued, rendering or in the outbox).
+  size_t unanswered = 0;
+  std::deque<v1::RenderResult> outbox;
+  bool reading_done = false;
+  bool write_failed = false;
+  std::atomic<bool> cancelled{false};
+  const std::atomic<bool>* draining = nullptr;
+  std::unique_ptr<SceneBundleAssembler> bundle;
+
+  // While draining, a stream with nothing unanswered is ended at once: its gRPC thread
+  // may be blocked reading a client that sends nothing more. Called under mutex.
+  void EndIfDrainedLocked() {
+    if (draining->load() && unanswered == 0 && !reading_done) context->TryCancel();
+  }
+
+  void Answer(v1::RenderResult result) {
+    {
+      std::lock_guard lock(mutex);
+      outbox.push_back(std::move(result));
+    }
+    changed.notify_all();
+  }
+
+  void WriterLoop() {
+    std::unique_lock lock(mutex);
+    for (;;) {
+      changed.wait(lock, [this] { return !outbox.empty() || (reading_done && unanswered == 0); });
+      if (outbox.empty()) return;
+      v1::RenderResult result = std::move(outbox.front());
+      outbox.pop_front();
+      const bool failed = write_failed;
+      lock.unlock();
+      // After a failed write the results are dropped: the client is gone.
+      const bool ok = !failed && stream->Write(result);
+      lock.lock();
+      if (!ok) {
+        write_failed = true;
+        cancelled.store(true);
+      }
+      --unanswered;
+      EndIfDrainedLocked();
+      changed.notify_all();
+    }
+  }
+};
+
+void RenderServiceImpl::StartDraining() {
+  draining_.store(true);
+  std::lock_guard lock(sessions_mutex_);
+  for (StreamSession* session : sessions_) {
+    std::lock_guard session_lock(session->mutex);
+    session->EndIfDrainedLocked();
+  }
+}
+
+RenderServiceImpl::RenderServiceImpl(const RenderServiceOptions& options)
+    : limits_(options.limits),
+      token_(options.token),
+      stream_window_(std::max<size_t>(1, options.stream_window)),
+      metrics_(options.metrics),
+      scenes_(options.terrains_dir, options.limits.max_scenes, options.scene_cache_bytes),
+      cameras_(std::make_unique<CameraContextPool>(LoadShaderSources(options.camera.shaders_dir),
+                                                   options.camera.gl_contexts)),
+      pool_(std::make_unique<RenderWorkerPool>(options.worker_threads, options.max_queued)) {
+  if (metrics_ != nullptr) {
+    scenes_.SetEvictionListener([this](const std::string&) { metrics_->RecordSceneEviction(); });
+  }
+}
+
+namespace {
+RenderServiceOptions MakeOptions(std::filesystem::path terrains_dir, ServiceLimits limits,
+                                 const CameraServiceOptions& camera) {
+  RenderServiceOptions options;
+  options.terrains_dir = std::move(terrains_dir);
+  options.limits = limits;
+  options.camera = camera;
+  return options;
+}
+}  // namespace
 
 RenderServiceImpl::RenderServiceImpl(std::filesystem::path terrains_dir, ServiceLimits limits,
                                      const CameraServiceOptions& camera)
-    : limits_(limits),
-      scenes_(std::move(terrains_dir), limits.max_scenes),
-      cameras_(std::make_unique<CameraContextPool>(LoadShaderSources(camera.shaders_dir),
-                                                   camera.gl_contexts)) {}
+    : RenderServiceImpl(MakeOptions(std::move(terrains_dir), limits, camera)) {}
+
+// The pool goes first: its workers may still hold scenes and GL contexts.
+RenderServiceImpl::~RenderServiceImpl() { pool_.reset(); }
 
 template <typename Body>
 grpc::Status RenderServiceImpl::Guard(const char* rpc, Body&& body) {
   const uint64_t request_id = next_request_id_.fetch_add(1);
   try {
     return body();
+  } catch (const RenderStopped& stopped) {
+    return StoppedStatus(stopped);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_server: %s request %llu failed: %s\n", rpc,
                  static_cast<unsigned long long>(request_id), e.what());
@@ -41,68 +221,183 @@ grpc::Status RenderServiceImpl::Guard(const char* rpc, Body&& body) {
   }
 }
 
-grpc::Status RenderServiceImpl::DoLoadScene(const v1::LoadSceneRequest& request,
+grpc::Status RenderServiceImpl::Authorize(const grpc::ServerContext& context) const {
+  if (token_.empty()) return grpc::Status::OK;
+  return CheckToken(context, token_);
+}
+
+void RenderServiceImpl::UpdateGauges() const {
+  if (metrics_ == nullptr) return;
+  metrics_->SetQueueDepth(pool_->queued());
+  metrics_->SetInFlight(pool_->running());
+  metrics_->SetScenesCached(scenes_.size(), scenes_.bytes_held());
+}
+
+void RenderServiceImpl::Record(std::string_view sensor, const grpc::Status& status,
+                               Clock::time_point start, uint64_t rays) const {
+  if (metrics_ == nullptr) return;
+  const double latency_s = std::chrono::duration<double>(Clock::now() - start).count();
+  metrics_->RecordRequest(sensor, status.error_code(), latency_s, rays);
+  UpdateGauges();
+}
+
+template <typename Body>
+grpc::Status RenderServiceImpl::RunOnWorker(grpc::ServerContext* context, const char* rpc,
+                                            Body&& body) {
+  std::atomic<bool> cancelled{false};
+  RenderStopCondition stop;
+  stop.deadline = SteadyDeadline(*context);
+  stop.cancelled = &cancelled;
+  Completion completion;
+  const bool queued = pool_->TrySubmit([&] {
+    grpc::Status status = Guard(rpc, [&] {
+      ScopedRenderStop scoped(stop);
+      CheckRenderStop();  // it may have waited in the queue past its deadline
+      return body();
+    });
+    completion.Finish(std::move(status));
+  });
+  if (!queued) {
+    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
+                        std::string(rpc) + ": server busy: " +
+                            std::to_string(pool_->max_queued()) +
+                            " requests already wait for a render worker");
+  }
+  UpdateGauges();
+  std::unique_lock lock(completion.mutex);
+  while (!completion.done) {
+    if (completion.done_cv.wait_for(lock, kPollInterval) == std::cv_status::timeout &&
+        context->IsCancelled()) {
+      cancelled.store(true);
+    }
+  }
+  return completion.status;
+}
+
+grpc::Status RenderServiceImpl::DoLoadScene(v1::SceneDescription scene,
+                                            const std::string& expected_id,
                                             v1::SceneInfo* response) {
-  if (!request.has_scene()) {
-    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "scene must be set");
-  }
-  try {
-    *response = scenes_.Load(request.scene())->info();
+  return SceneStatus([&] {
+    *response = scenes_.Load(std::move(scene), expected_id)->info();
+    UpdateGauges();
     return grpc::Status::OK;
-  } catch (const SceneFileMissing& e) {
-    return grpc::Status(grpc::StatusCode::NOT_FOUND, e.what());
-  } catch (const SceneStoreFull& e) {
-    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED, e.what());
-  } catch (const SceneInputError& e) {
-    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, e.what());
-  } catch (const SceneError& e) {
-    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, e.what());
-  }
+  });
 }
 
-grpc::Status RenderServiceImpl::LoadScene(grpc::ServerContext*, const v1::LoadSceneRequest* request,
+grpc::Status RenderServiceImpl::LoadScene(grpc::ServerContext* context,
+                                          const v1::LoadSceneRequest* request,
                                           v1::SceneInfo* response) {
-  return Guard("LoadScene", [&] { return DoLoadScene(*request, response); });
+  const Clock::time_point start = Clock::now();
+  grpc::Status status = Authorize(*context);
+  if (status.ok() && !request->has_scene()) {
+    status = grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "scene must be set");
+  }
+  if (status.ok()) {
+    status = RunOnWorker(context, "LoadScene",
+                         [&] { return DoLoadScene(request->scene(), "", response); });
+  }
+  Record("load_scene", status, start, 0);
+  return status;
 }
 
-grpc::Status RenderServiceImpl::DescribeScene(grpc::ServerContext*,
+grpc::Status RenderServiceImpl::UploadScene(grpc::ServerContext* context,
+                                            grpc::ServerReader<v1::SceneUploadChunk>* reader,
+                                            v1::SceneInfo* response) {
+  const Clock::time_point start = Clock::now();
+  grpc::Status status = Authorize(*context);
+  if (status.ok()) {
+    status = Guard("UploadScene", [&] {
+      SceneBundleAssembler bundle(limits_.max_scene_bundle_bytes);
+      v1::SceneUploadChunk chunk;
+      bool complete = false;
+      grpc::Status chunk_status = grpc::Status::OK;
+      while (reader->Read(&chunk)) {
+        if (complete) {
+          return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                              "scene_upload: data after the bundle's last byte (offset " +
+                                  std::to_string(chunk.offset()) + ")");
+        }
+        chunk_status = SceneStatus([&] {
+          complete = bundle.Add(chunk);
+          return grpc::Status::OK;
+        });
+        if (!chunk_status.ok()) return chunk_status;
+      }
+      if (!complete) {
+        return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                            "scene_upload: the stream ended before the bundle was complete");
+      }
+      v1::SceneDescription scene;
+      grpc::Status parsed = SceneStatus([&] {
+        scene = bundle.Finish();
+        return grpc::Status::OK;
+      });
+      if (!parsed.ok()) return parsed;
+      // Finish() verified the hash already.
+      return RunOnWorker(context, "UploadScene",
+                         [&] { return DoLoadScene(std::move(scene), /*expected_id=*/"", response); });
+    });
+  }
+  Record("upload_scene", status, start, 0);
+  return status;
+}
+
+grpc::Status RenderServiceImpl::DescribeScene(grpc::ServerContext* context,
                                               const v1::DescribeSceneRequest* request,
                                               v1::SceneInfo* response) {
-  return Guard("DescribeScene", [&] {
-    const auto scene = scenes_.Find(request->scene_id());
-    if (!scene) {
-      return grpc::Status(grpc::StatusCode::NOT_FOUND,
-                          "scene_id '" + request->scene_id() + "' is not loaded on this server");
-    }
-    *response = scene->info();
-    return grpc::Status::OK;
-  });
+  const Clock::time_point start = Clock::now();
+  grpc::Status status = Authorize(*context);
+  if (status.ok()) {
+    status = Guard("DescribeScene", [&] {
+      const auto scene = scenes_.Find(request->scene_id());
+      if (!scene) {
+        return grpc::Status(grpc::StatusCode::NOT_FOUND, "scene_id '" + request->scene_id() +
+                                                             "' is not loaded on this server");
+      }
+      *response = scene->info();
+      return grpc::Status::OK;
+    });
+  }
+  Record("describe_scene", status, start, 0);
+  return status;
 }
 
-grpc::Status RenderServiceImpl::ListScenes(grpc::ServerContext*, const v1::ListScenesRequest*,
+grpc::Status RenderServiceImpl::ListScenes(grpc::ServerContext* context,
+                                           const v1::ListScenesRequest*,
                                            v1::ListScenesResponse* response) {
-  return Guard("ListScenes", [&] {
-    for (const v1::SceneInfo& info : scenes_.List()) *response->add_scenes() = info;
-    return grpc::Status::OK;
-  });
+  const Clock::time_point start = Clock::now();
+  grpc::Status status = Authorize(*context);
+  if (status.ok()) {
+    status = Guard("ListScenes", [&] {
+      for (const v1::SceneInfo& info : scenes_.List()) *response->add_scenes() = info;
+      return grpc::Status::OK;
+    });
+  }
+  Record("list_scenes", status, start, 0);
+  return status;
 }
 
 grpc::Status RenderServiceImpl::FindScene(const v1::FrameContext& context, std::string_view field,
-                                          std::shared_ptr<const Scene>* scene) const {
+                                          std::shared_ptr<const Scene>* scene,
+                                          std::string* missing_scene_id) const {
   *scene = scenes_.Find(context.scene_id());
   if (*scene) return grpc::Status::OK;
+  if (missing_scene_id != nullptr) *missing_scene_id = context.scene_id();
   return grpc::Status(grpc::StatusCode::NOT_FOUND,
-                      std::string(field) + (field.empty() ? "" : ".") + "context.scene_id '" +
-                          context.scene_id() + "' is not loaded on this server");
+                      Prefixed(field, "context.scene_id '" + context.scene_id() +
+                                          "' is not loaded on this server"));
 }
 
 grpc::Status RenderServiceImpl::DoEchoSounder(const v1::EchoSounderRequest& request,
                                               std::string_view field,
-                                              v1::EchoSounderResult* response) {
+                                              v1::EchoSounderResult* response,
+                                              std::string* missing_scene_id) {
   grpc::Status status = ValidateEchoSounderRequest(request, limits_, field);
   if (!status.ok()) return status;
   std::shared_ptr<const Scene> scene;
-  if (!(status = FindScene(request.context(), field, &scene)).ok()) return status;
+  if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
+    return status;
+  }
   thread_local EchoSounderScratch scratch;
   bathyray::RenderEchoSounder(*scene, ToEigen(request.context().vehicle_pose_ned()),
                               MakeEchoSounderParams(request.spec()), request.context().seed(),
@@ -111,11 +406,14 @@ grpc::Status RenderServiceImpl::DoEchoSounder(const v1::EchoSounderRequest& requ
 }
 
 grpc::Status RenderServiceImpl::DoSideScan(const v1::SideScanRequest& request,
-                                           std::string_view field, v1::SideScanResult* response) {
+                                           std::string_view field, v1::SideScanResult* response,
+                                           std::string* missing_scene_id) {
   grpc::Status status = ValidateSideScanRequest(request, limits_, field);
   if (!status.ok()) return status;
   std::shared_ptr<const Scene> scene;
-  if (!(status = FindScene(request.context(), field, &scene)).ok()) return status;
+  if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
+    return status;
+  }
   thread_local SideScanScratch scratch;
   bathyray::RenderSideScan(*scene, ToEigen(request.context().vehicle_pose_ned()),
                            MakeSideScanParams(request.spec()), request.context().seed(),
@@ -124,11 +422,14 @@ grpc::Status RenderServiceImpl::DoSideScan(const v1::SideScanRequest& request,
 }
 
 grpc::Status RenderServiceImpl::DoMultibeam(const v1::MultibeamRequest& request,
-                                            std::string_view field, v1::MultibeamResult* response) {
+                                            std::string_view field, v1::MultibeamResult* response,
+                                            std::string* missing_scene_id) {
   grpc::Status status = ValidateMultibeamRequest(request, limits_, field);
   if (!status.ok()) return status;
   std::shared_ptr<const Scene> scene;
-  if (!(status = FindScene(request.context(), field, &scene)).ok()) return status;
+  if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
+    return status;
+  }
   thread_local MultibeamScratch scratch;
   bathyray::RenderMultibeam(*scene, ToEigen(request.context().vehicle_pose_ned()),
                             MakeMultibeamParams(request.spec()), request.context().seed(),
@@ -137,88 +438,260 @@ grpc::Status RenderServiceImpl::DoMultibeam(const v1::MultibeamRequest& request,
 }
 
 grpc::Status RenderServiceImpl::DoCamera(const v1::CameraRequest& request, std::string_view field,
-                                         v1::CameraResult* response) {
+                                         v1::CameraResult* response,
+                                         std::string* missing_scene_id) {
   grpc::Status status = ValidateCameraRequest(request, limits_, field);
   if (!status.ok()) return status;
   std::shared_ptr<const Scene> scene;
-  if (!(status = FindScene(request.context(), field, &scene)).ok()) return status;
+  if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
+    return status;
+  }
   thread_local CameraFrameScratch scratch;
   try {
+    // A frame is drawn in one pass: the stop is checked before it.
+    CheckRenderStop();
     RenderCameraFrame(*cameras_, *scene, ToEigen(request.context().vehicle_pose_ned()),
                       MakeCameraParams(request.spec()), request.context().seed(),
                       request.context().t_s(), &scratch, response);
   } catch (const std::invalid_argument& e) {
     // Only the lens distortion plan throws this: coefficients that fold the image.
     return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                        std::string(field) + (field.empty() ? "" : ".") + "spec.distortion: " +
-                            e.what());
+                        Prefixed(field, std::string("spec.distortion: ") + e.what()));
   }
   return grpc::Status::OK;
 }
 
-grpc::Status RenderServiceImpl::RenderCamera(grpc::ServerContext*, const v1::CameraRequest* request,
+grpc::Status RenderServiceImpl::RenderCamera(grpc::ServerContext* context,
+                                             const v1::CameraRequest* request,
                                              v1::CameraResult* response) {
-  return Guard("RenderCamera", [&] { return DoCamera(*request, "", response); });
+  const Clock::time_point start = Clock::now();
+  grpc::Status status = Authorize(*context);
+  if (status.ok()) {
+    status = RunOnWorker(context, "RenderCamera",
+                         [&] { return DoCamera(*request, "", response, nullptr); });
+  }
+  Record("camera", status, start, 0);
+  return status;
 }
 
-grpc::Status RenderServiceImpl::RenderSideScan(grpc::ServerContext*,
+grpc::Status RenderServiceImpl::RenderSideScan(grpc::ServerContext* context,
                                                const v1::SideScanRequest* request,
                                                v1::SideScanResult* response) {
-  return Guard("RenderSideScan", [&] { return DoSideScan(*request, "", response); });
+  const Clock::time_point start = Clock::now();
+  grpc::Status status = Authorize(*context);
+  if (status.ok()) {
+    status = RunOnWorker(context, "RenderSideScan",
+                         [&] { return DoSideScan(*request, "", response, nullptr); });
+  }
+  Record("side_scan", status, start, status.ok() ? response->rays_traced() : 0);
+  return status;
 }
 
-grpc::Status RenderServiceImpl::RenderMultibeam(grpc::ServerContext*,
+grpc::Status RenderServiceImpl::RenderMultibeam(grpc::ServerContext* context,
                                                 const v1::MultibeamRequest* request,
                                                 v1::MultibeamResult* response) {
-  return Guard("RenderMultibeam", [&] { return DoMultibeam(*request, "", response); });
+  const Clock::time_point start = Clock::now();
+  grpc::Status status = Authorize(*context);
+  if (status.ok()) {
+    status = RunOnWorker(context, "RenderMultibeam",
+                         [&] { return DoMultibeam(*request, "", response, nullptr); });
+  }
+  Record("multibeam", status, start, status.ok() ? response->rays_traced() : 0);
+  return status;
 }
 
-grpc::Status RenderServiceImpl::RenderEchoSounder(grpc::ServerContext*,
+grpc::Status RenderServiceImpl::RenderEchoSounder(grpc::ServerContext* context,
                                                   const v1::EchoSounderRequest* request,
                                                   v1::EchoSounderResult* response) {
-  return Guard("RenderEchoSounder", [&] { return DoEchoSounder(*request, "", response); });
+  const Clock::time_point start = Clock::now();
+  grpc::Status status = Authorize(*context);
+  if (status.ok()) {
+    status = RunOnWorker(context, "RenderEchoSounder",
+                         [&] { return DoEchoSounder(*request, "", response, nullptr); });
+  }
+  Record("echo_sounder", status, start, status.ok() ? response->rays_traced() : 0);
+  return status;
 }
 
 grpc::Status RenderServiceImpl::DoRender(const v1::RenderRequest& request,
                                          v1::RenderResult* result) {
+  std::string* missing = result->mutable_missing_scene_id();
   switch (request.sensor_case()) {
     case v1::RenderRequest::kEchoSounder:
       return DoEchoSounder(request.echo_sounder(), "echo_sounder",
-                           result->mutable_echo_sounder());
+                           result->mutable_echo_sounder(), missing);
     case v1::RenderRequest::kSideScan:
-      return DoSideScan(request.side_scan(), "side_scan", result->mutable_side_scan());
+      return DoSideScan(request.side_scan(), "side_scan", result->mutable_side_scan(), missing);
     case v1::RenderRequest::kMultibeam:
-      return DoMultibeam(request.multibeam(), "multibeam", result->mutable_multibeam());
+      return DoMultibeam(request.multibeam(), "multibeam", result->mutable_multibeam(), missing);
     case v1::RenderRequest::kCamera:
-      return DoCamera(request.camera(), "camera", result->mutable_camera());
+      return DoCamera(request.camera(), "camera", result->mutable_camera(), missing);
     case v1::RenderRequest::SENSOR_NOT_SET:
       break;
   }
   return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                      "sensor must be set (one of: echo_sounder, side_scan, multibeam, camera)");
+                      "sensor must be set (one of: echo_sounder, side_scan, multibeam, camera), "
+                      "or scene_upload");
+}
+
+namespace {
+v1::RenderResult StatusResult(uint64_t sequence, const grpc::Status& status) {
+  v1::RenderResult result;
+  result.set_sequence(sequence);
+  result.set_status_code(status.error_code());
+  result.set_status_message(status.error_message());
+  return result;
+}
+}  // namespace
+
+void RenderServiceImpl::HandleStreamUpload(StreamSession* session, v1::RenderRequest request) {
+  const uint64_t sequence = request.sequence();
+  const Clock::time_point start = Clock::now();
+  if (request.sensor_case() != v1::RenderRequest::SENSOR_NOT_SET) {
+    session->Answer(StatusResult(
+        sequence, grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                               "scene_upload and a sensor are both set; send them apart")));
+    return;
+  }
+  if (!session->bundle) {
+    session->bundle = std::make_unique<SceneBundleAssembler>(limits_.max_scene_bundle_bytes);
+  }
+  bool complete = false;
+  grpc::Status status = SceneStatus([&] {
+    complete = session->bundle->Add(request.scene_upload());
+    return grpc::Status::OK;
+  });
+  if (status.ok() && !complete) {
+    // Slices before the last are not answered; they count as answered at once.
+    std::lock_guard lock(session->mutex);
+    --session->unanswered;
+    session->changed.notify_all();
+    return;
+  }
+  v1::RenderResult result;
+  result.set_sequence(sequence);
+  if (status.ok()) {
+    v1::SceneDescription scene;
+    status = SceneStatus([&] {
+      scene = session->bundle->Finish();
+      return grpc::Status::OK;
+    });
+    if (status.ok()) {
+      // The build is heavy: it runs on a worker; the stream reads on once it is held.
+      // Finish() verified the hash already.
+      Completion completion;
+      const bool queued = pool_->Submit(
+          [&] {
+            completion.Finish(Guard("RenderStream scene_upload", [&] {
+              return DoLoadScene(std::move(scene), /*expected_id=*/"", result.mutable_scene_loaded());
+            }));
+          },
+          [&] { return session->cancelled.load(); });
+      if (queued) {
+        std::unique_lock lock(completion.mutex);
+        completion.done_cv.wait(lock, [&] { return completion.done; });
+        status = completion.status;
+      } else {
+        status = grpc::Status(grpc::StatusCode::CANCELLED, "stream cancelled during upload");
+      }
+    }
+  }
+  session->bundle.reset();
+  if (!status.ok()) result = StatusResult(sequence, status);
+  Record("upload_scene", status, start, 0);
+  session->Answer(std::move(result));
+}
+
+void RenderServiceImpl::HandleStreamFrame(StreamSession* session, v1::RenderRequest request) {
+  const Clock::time_point start = Clock::now();
+  auto owned = std::make_shared<v1::RenderRequest>(std::move(request));
+  auto task = [this, session, owned, start] {
+    v1::RenderResult result;
+    result.set_sequence(owned->sequence());
+    RenderStopCondition stop;
+    if (owned->timeout_ms() > 0) stop.deadline = start + std::chrono::milliseconds(owned->timeout_ms());
+    stop.cancelled = &session->cancelled;
+    const grpc::Status status = Guard("RenderStream frame", [&] {
+      ScopedRenderStop scoped(stop);
+      CheckRenderStop();
+      return DoRender(*owned, &result);
+    });
+    if (!status.ok()) {
+      result.clear_sensor();
+      result.set_status_code(status.error_code());
+      result.set_status_message(status.error_message());
+    } else {
+      result.clear_missing_scene_id();
+    }
+    Record(SensorName(*owned), status, start, RaysTraced(result));
+    session->Answer(std::move(result));
+  };
+  const uint64_t sequence = owned->sequence();
+  const bool queued = pool_->Submit(std::move(task), [&] {
+    if (session->context->IsCancelled()) session->cancelled.store(true);
+    return session->cancelled.load() || draining();
+  });
+  if (!queued) {
+    session->Answer(StatusResult(
+        sequence, grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                               draining() ? "server draining: send the frame elsewhere"
+                                          : "stream cancelled")));
+  }
+  UpdateGauges();
 }
 
 grpc::Status RenderServiceImpl::RenderStream(
     grpc::ServerContext* context,
     grpc::ServerReaderWriter<v1::RenderResult, v1::RenderRequest>* stream) {
-  return Guard("RenderStream", [&] {
-    v1::RenderRequest request;
-    v1::RenderResult result;
-    while (stream->Read(&request)) {
-      if (context->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "cancelled");
-      result.Clear();
-      result.set_sequence(request.sequence());
-      const grpc::Status status =
-          Guard("RenderStream frame", [&] { return DoRender(request, &result); });
-      if (!status.ok()) {
-        result.clear_sensor();
-        result.set_status_code(status.error_code());
-        result.set_status_message(status.error_message());
+  grpc::Status status = Authorize(*context);
+  if (!status.ok()) return status;
+  StreamSession session;
+  session.context = context;
+  session.stream = stream;
+  session.draining = &draining_;
+  {
+    std::lock_guard lock(sessions_mutex_);
+    sessions_.insert(&session);
+  }
+  std::thread writer([&session] { session.WriterLoop(); });
+  v1::RenderRequest request;
+  while (!draining() && !session.cancelled.load() && stream->Read(&request)) {
+    {
+      // At most stream_window requests unanswered: beyond it the stream is not read,
+      // so HTTP/2 flow control holds the client back.
+      std::unique_lock lock(session.mutex);
+      while (session.unanswered >= stream_window_ && !session.cancelled.load()) {
+        if (session.changed.wait_for(lock, kPollInterval) == std::cv_status::timeout &&
+            context->IsCancelled()) {
+          session.cancelled.store(true);
+        }
       }
-      if (!stream->Write(result)) break;
+      if (session.cancelled.load()) break;
+      ++session.unanswered;
     }
-    return grpc::Status::OK;
-  });
+    if (request.has_scene_upload()) {
+      HandleStreamUpload(&session, std::move(request));
+    } else {
+      HandleStreamFrame(&session, std::move(request));
+    }
+    request.Clear();
+  }
+  {
+    std::lock_guard lock(session.mutex);
+    session.reading_done = true;
+  }
+  session.changed.notify_all();
+  writer.join();
+  {
+    std::lock_guard lock(sessions_mutex_);
+    sessions_.erase(&session);
+  }
+  if (session.cancelled.load()) return grpc::Status(grpc::StatusCode::CANCELLED, "cancelled");
+  if (draining()) {
+    return grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                        "server draining: requests not answered on this stream were not read");
+  }
+  return grpc::Status::OK;
 }
 
 }  // namespace bathyray

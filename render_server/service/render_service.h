@@ -1,20 +1,39 @@
-// The gRPC RenderService: validates every request first, renders on the calling
-// thread, maps every failure to a precise status. Nothing escapes a handler: an
-// unexpected exception becomes INTERNAL with a request id that is also logged.
+// The gRPC RenderService. Every request is handed to the worker pool
+// (render_worker_pool.h), which validates and renders it; the gRPC thread waits
+// (unary) or goes on reading (RenderStream). Every failure maps to a precise status;
+// nothing escapes a handler: an unexpected exception becomes INTERNAL with a request
+// id that is also logged.
+//
+// Backpressure: the pool's queue is bounded (beyond it a unary call gets
+// RESOURCE_EXHAUSTED; a stream stops reading, so gRPC's flow control holds the client
+// back), and each stream has at most stream_window requests read but not yet
+// answered. Deadlines (the call's, or RenderRequest.timeout_ms) and cancellation stop
+// a render between ray batches (render_stop.h).
+//
+// Scenes are content-addressed: a frame names its scene by hash; a server that lacks
+// it answers NOT_FOUND with missing_scene_id, and the client uploads the bundle
+// (UploadScene, or SceneUploadChunk messages on the stream).
 //
 // Thread safety: handlers run concurrently; scenes are shared read-only.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <set>
+#include <string>
 
 #include "bathyray/v1/render_service.grpc.pb.h"
 #include "render_server/camera/camera_context_pool.h"
 #include "render_server/scene/scene_store.h"
+#include "render_server/service/render_worker_pool.h"
 #include "render_server/service/service_limits.h"
 
 namespace bathyray {
+
+class ServerMetrics;
 
 // Camera rendering: where the GLSL shaders are and how many OSMesa contexts to keep.
 struct CameraServiceOptions {
@@ -24,15 +43,38 @@ struct CameraServiceOptions {
   int gl_contexts = 0;
 };
 
+struct RenderServiceOptions {
+  std::filesystem::path terrains_dir;
+  ServiceLimits limits;
+  CameraServiceOptions camera;
+  // Render workers; 0 means one per core.
+  int worker_threads = 0;
+  // Requests waiting for a worker, over all calls.
+  size_t max_queued = 256;
+  // Requests read from one stream and not yet answered.
+  size_t stream_window = 32;
+  // Memory bound of the scene cache (least recently used scenes are evicted).
+  uint64_t scene_cache_bytes = 4ull << 30;
+  // Non-empty: every RenderService call must carry "authorization: Bearer <token>".
+  std::string token;
+  // Optional; must outlive the service.
+  ServerMetrics* metrics = nullptr;
+};
+
 class RenderServiceImpl final : public v1::RenderService::Service {
  public:
   // Loads and compiles the camera shaders: throws ShaderError (a broken or missing
   // shader, by file and line) or std::runtime_error (no OSMesa context).
+  explicit RenderServiceImpl(const RenderServiceOptions& options);
   RenderServiceImpl(std::filesystem::path terrains_dir, ServiceLimits limits,
                     const CameraServiceOptions& camera = {});
+  ~RenderServiceImpl() override;
 
   grpc::Status LoadScene(grpc::ServerContext* context, const v1::LoadSceneRequest* request,
                          v1::SceneInfo* response) override;
+  grpc::Status UploadScene(grpc::ServerContext* context,
+                           grpc::ServerReader<v1::SceneUploadChunk>* reader,
+                           v1::SceneInfo* response) override;
   grpc::Status DescribeScene(grpc::ServerContext* context,
                              const v1::DescribeSceneRequest* request,
                              v1::SceneInfo* response) override;
@@ -51,30 +93,59 @@ class RenderServiceImpl final : public v1::RenderService::Service {
       grpc::ServerContext* context,
       grpc::ServerReaderWriter<v1::RenderResult, v1::RenderRequest>* stream) override;
 
+  // Draining: streams stop taking new requests, finish what they hold and end with
+  // UNAVAILABLE so their clients send the rest elsewhere.
+  void StartDraining();
+  bool draining() const { return draining_.load(); }
+
   const ServiceLimits& limits() const { return limits_; }
+  const RenderWorkerPool& pool() const { return *pool_; }
 
  private:
-  grpc::Status DoLoadScene(const v1::LoadSceneRequest& request, v1::SceneInfo* response);
+  using Clock = std::chrono::steady_clock;
+  struct StreamSession;
+
+  grpc::Status Authorize(const grpc::ServerContext& context) const;
+  grpc::Status DoLoadScene(v1::SceneDescription scene, const std::string& expected_id,
+                           v1::SceneInfo* response);
   grpc::Status DoEchoSounder(const v1::EchoSounderRequest& request, std::string_view field,
-                             v1::EchoSounderResult* response);
+                             v1::EchoSounderResult* response, std::string* missing_scene_id);
   grpc::Status DoSideScan(const v1::SideScanRequest& request, std::string_view field,
-                          v1::SideScanResult* response);
+                          v1::SideScanResult* response, std::string* missing_scene_id);
   grpc::Status DoMultibeam(const v1::MultibeamRequest& request, std::string_view field,
-                           v1::MultibeamResult* response);
+                           v1::MultibeamResult* response, std::string* missing_scene_id);
   grpc::Status DoCamera(const v1::CameraRequest& request, std::string_view field,
-                        v1::CameraResult* response);
-  // The scene a frame names, or NOT_FOUND naming the field.
+                        v1::CameraResult* response, std::string* missing_scene_id);
+  // The scene a frame names, or NOT_FOUND naming the field (and *missing_scene_id set).
   grpc::Status FindScene(const v1::FrameContext& context, std::string_view field,
-                         std::shared_ptr<const Scene>* scene) const;
+                         std::shared_ptr<const Scene>* scene,
+                         std::string* missing_scene_id) const;
   grpc::Status DoRender(const v1::RenderRequest& request, v1::RenderResult* result);
+  // Runs body on a worker with the call's deadline and cancellation installed, and
+  // waits for it. RESOURCE_EXHAUSTED when the queue is full.
+  template <typename Body>
+  grpc::Status RunOnWorker(grpc::ServerContext* context, const char* rpc, Body&& body);
+  // One stream request (a frame or an upload slice), answered into the session.
+  void HandleStreamUpload(StreamSession* session, v1::RenderRequest request);
+  void HandleStreamFrame(StreamSession* session, v1::RenderRequest request);
   // Runs body, turning any exception into INTERNAL with a logged request id.
   template <typename Body>
   grpc::Status Guard(const char* rpc, Body&& body);
+  void Record(std::string_view sensor, const grpc::Status& status, Clock::time_point start,
+              uint64_t rays) const;
+  void UpdateGauges() const;
 
   ServiceLimits limits_;
+  std::string token_;
+  size_t stream_window_;
+  ServerMetrics* metrics_;
   SceneStore scenes_;
   std::unique_ptr<CameraContextPool> cameras_;
+  std::unique_ptr<RenderWorkerPool> pool_;
   std::atomic<uint64_t> next_request_id_{1};
+  std::atomic<bool> draining_{false};
+  std::mutex sessions_mutex_;
+  std::set<StreamSession*> sessions_;
 };
 
 }  // namespace bathyray

@@ -15,6 +15,8 @@ struct ServiceLimits {
   uint64_t max_image_cells = 16u << 20;
   double max_range_m = 20000.0;
   size_t max_scenes = 64;
+  // Bytes of one uploaded scene bundle (the serialized description, files inline).
+  uint64_t max_scene_bundle_bytes = 1ull << 30;
   // gRPC send/receive limit for one message, bytes (scene uploads are the largest).
   int max_message_bytes = 256 << 20;
   // Pixels of one camera frame, width x height (4096 x 4096).

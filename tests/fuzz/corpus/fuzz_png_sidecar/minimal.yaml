@@ -1,0 +1,2 @@
+cell_size_m: 2
+elevation_scale_m: -0.01
