@@ -66,14 +66,18 @@ inline constexpr std::array<Workload, 6> kWorkloads = {{
 
 inline uint64_t TriangleCount(int cells) { return 2ull * (cells - 1) * (cells - 1); }
 
+// Seabed depth at grid vertex (r, c), metres (x = kCellSizeM r north, y = kCellSizeM c east).
+inline double TerrainDepthM(int r, int c) {
+  return 40.0 + 2.0 * std::sin(0.05 * r) * std::cos(0.07 * c) + 0.3 * std::sin(1.3 * r + 0.7 * c);
+}
+
 inline TriangleMesh MakeTerrainMesh(int cells) {
   TriangleMesh mesh;
   const auto n = static_cast<size_t>(cells);
   mesh.vertices_m.reserve(n * n);
   for (int r = 0; r < cells; ++r) {
     for (int c = 0; c < cells; ++c) {
-      const double depth_m = 40.0 + 2.0 * std::sin(0.05 * r) * std::cos(0.07 * c) +
-                             0.3 * std::sin(1.3 * r + 0.7 * c);
+      const double depth_m = TerrainDepthM(r, c);
       mesh.vertices_m.emplace_back(static_cast<float>(kCellSizeM * r),
                                    static_cast<float>(kCellSizeM * c),
                                    static_cast<float>(depth_m));

@@ -15,13 +15,7 @@
 // count every failed result of the whole run, plus requests lost with a broken stream.
 // Output: a table on stdout and, with --json, the schema documented in README.md
 // ("Load bench"), "schema": "bathyray.load_bench.v1".
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/prctl.h>
 #include <sys/resource.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -46,6 +40,7 @@
 
 #include "bathyray/v1/render_service.grpc.pb.h"
 #include "bench/bench_suite.h"
+#include "bench/spawned_servers.h"
 #include "render_server/camera/camera_frame.h"
 #include "render_server/camera/shader_program.h"
 #include "render_server/scene/scene_builder.h"
@@ -59,8 +54,6 @@ using Clock = std::chrono::steady_clock;
 using Json = nlohmann::ordered_json;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
-
-// ---- What is rendered -------------------------------------------------------------------
 
 // 640 x 480 PNG, 70 deg, looking straight down (image x to starboard, y aft), Jerlov IB,
 // sunlit from the surface, no lamps: a survey camera 20 m above the suite's seabed.
@@ -116,7 +109,7 @@ v1::FrameContext* MutableContext(v1::RenderRequest* r) {
     case v1::RenderRequest::kSideScan: return r->mutable_side_scan()->mutable_context();
     case v1::RenderRequest::kMultibeam: return r->mutable_multibeam()->mutable_context();
     case v1::RenderRequest::kCamera: return r->mutable_camera()->mutable_context();
-    default: throw std::logic_error("load_bench: request without a sensor");
+    default: throw std::logic_error("request without a sensor");
   }
 }
 
@@ -157,9 +150,8 @@ v1::SceneDescription SuiteTerrainDescription(int cells) {
   for (int g = 0; g < cells; ++g) {
     const int r = cells - 1 - g;
     for (int c = 0; c < cells; ++c) {
-      const double depth_m = 40.0 + 2.0 * std::sin(0.05 * r) * std::cos(0.07 * c) +
-                             0.3 * std::sin(1.3 * r + 0.7 * c);
-      std::snprintf(line, sizeof line, c + 1 < cells ? "%.4f " : "%.4f\n", -depth_m);
+      std::snprintf(line, sizeof line, c + 1 < cells ? "%.4f " : "%.4f\n",
+                    -bench::TerrainDepthM(r, c));
       text += line;
     }
   }
@@ -170,8 +162,6 @@ v1::SceneDescription SuiteTerrainDescription(int cells) {
   scene.mutable_terrain()->set_material("sand");
   return scene;
 }
-
-// ---- Per-sensor tallies -----------------------------------------------------------------
 
 struct Tally {
   std::vector<float> latency_ms;  // results arrived inside the window
@@ -207,8 +197,6 @@ const char* StatusName(int code) {
   if (code >= 0 && code <= 16) return kNames[code];
   return "CODE_OUT_OF_RANGE";
 }
-
-// ---- gRPC streams -----------------------------------------------------------------------
 
 // One RenderStream call with W slots. Sequence = generation * W + slot, so the reader
 // finds the slot of a result without a map; slots are reused, nothing is allocated per
@@ -321,13 +309,12 @@ class StreamDriver {
   std::string stream_message_;
 };
 
-// ---- The in-process baseline ------------------------------------------------------------
-
 // What a server's worker does with a request, minus gRPC: validate, build the params
 // from the spec, render with this thread's scratch.
 class DirectRenderer {
  public:
-  DirectRenderer(const Scene& scene, CameraContextPool* cameras) : scene_(scene), cameras_(cameras) {}
+  DirectRenderer(const Scene& scene, CameraContextPool* cameras)
+      : scene_(scene), cameras_(cameras) {}
 
   grpc::Status Render(const v1::RenderRequest& request, v1::RenderResult* result) {
     result->Clear();
@@ -407,145 +394,6 @@ void RunDirectThread(const Scene& scene, CameraContextPool* cameras, uint32_t in
   }
 }
 
-// ---- Spawned servers --------------------------------------------------------------------
-
-struct ProcessSample {
-  uint64_t rss_bytes = 0;
-  uint64_t hwm_bytes = 0;
-  double cpu_s = 0.0;  // user + system
-};
-
-ProcessSample SampleProcess(pid_t pid) {
-  ProcessSample s;
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  std::string key;
-  while (status >> key) {
-    uint64_t kb = 0;
-    if (key == "VmRSS:") {
-      status >> kb;
-      s.rss_bytes = kb * 1024;
-    } else if (key == "VmHWM:") {
-      status >> kb;
-      s.hwm_bytes = kb * 1024;
-    }
-    status.ignore(1 << 16, '\n');
-  }
-  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
-  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
-  // Fields after the parenthesised command name: state is field 3, utime 14, stime 15.
-  const size_t close = text.rfind(')');
-  if (close != std::string::npos) {
-    std::istringstream fields(text.substr(close + 2));
-    std::string field;
-    double ticks = 0.0;
-    for (int i = 3; i <= 15 && fields >> field; ++i) {
-      if (i >= 14) ticks += std::stod(field);
-    }
-    s.cpu_s = ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
-  }
-  return s;
-}
-
-struct ServerProcess {
-  pid_t pid = -1;
-  std::string address;
-  std::filesystem::path log;
-  ProcessSample started, loaded, window_begin, window_end, ended;
-};
-
-// K render_server children on loopback port 0; killed (TERM, then KILL) when destroyed.
-// They die with this process too (PR_SET_PDEATHSIG).
-class SpawnedServers {
- public:
-  SpawnedServers(const std::filesystem::path& binary, int count, int threads) {
-    char dir_template[] = "/tmp/load_bench_XXXXXX";
-    if (mkdtemp(dir_template) == nullptr) throw std::runtime_error("load_bench: mkdtemp failed");
-    dir_ = dir_template;
-    for (int i = 0; i < count; ++i) {
-      ServerProcess p;
-      const std::string port_file = (dir_ / ("port" + std::to_string(i))).string();
-      p.log = dir_ / ("server" + std::to_string(i) + ".log");
-      std::vector<std::string> args = {binary.string(), "--listen", "127.0.0.1:0", "--port-file",
-                                       port_file, "--threads", std::to_string(threads)};
-      std::vector<char*> argv;
-      for (std::string& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      const pid_t parent = getpid();
-      p.pid = fork();
-      if (p.pid < 0) throw std::runtime_error("load_bench: fork failed");
-      if (p.pid == 0) {
-        prctl(PR_SET_PDEATHSIG, SIGTERM);
-        if (getppid() != parent) _exit(127);
-        const int fd = open(p.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (fd >= 0) {
-          dup2(fd, 1);
-          dup2(fd, 2);
-        }
-        execv(argv[0], argv.data());
-        _exit(127);
-      }
-      servers_.push_back(p);
-    }
-    const Clock::time_point give_up = Clock::now() + std::chrono::seconds(60);
-    for (size_t i = 0; i < servers_.size(); ++i) {
-      const std::filesystem::path port_file = dir_ / ("port" + std::to_string(i));
-      while (!std::filesystem::exists(port_file)) {
-        int wstatus = 0;
-        if (waitpid(servers_[i].pid, &wstatus, WNOHANG) == servers_[i].pid) {
-          servers_[i].pid = -1;
-          throw std::runtime_error("load_bench: render_server " + binary.string() +
-                                   " exited at start-up; its log:\n" + ReadLog(i));
-        }
-        if (Clock::now() > give_up) {
-          throw std::runtime_error("load_bench: render_server did not write " +
-                                   port_file.string() + " within 60 s; its log:\n" + ReadLog(i));
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      }
-      int port = 0;
-      std::ifstream(port_file) >> port;
-      servers_[i].address = "127.0.0.1:" + std::to_string(port);
-      servers_[i].started = SampleProcess(servers_[i].pid);
-    }
-  }
-
-  ~SpawnedServers() {
-    for (ServerProcess& p : servers_) {
-      if (p.pid > 0) kill(p.pid, SIGTERM);
-    }
-    for (ServerProcess& p : servers_) {
-      if (p.pid <= 0) continue;
-      const Clock::time_point give_up = Clock::now() + std::chrono::seconds(15);
-      int wstatus = 0;
-      while (waitpid(p.pid, &wstatus, WNOHANG) == 0) {
-        if (Clock::now() > give_up) {
-          kill(p.pid, SIGKILL);
-          waitpid(p.pid, &wstatus, 0);
-          break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      }
-    }
-    std::error_code ignored;
-    std::filesystem::remove_all(dir_, ignored);
-  }
-  SpawnedServers(const SpawnedServers&) = delete;
-  SpawnedServers& operator=(const SpawnedServers&) = delete;
-
-  std::vector<ServerProcess>& servers() { return servers_; }
-
- private:
-  std::string ReadLog(size_t i) const {
-    std::ifstream in(servers_[i].log);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  }
-
-  std::filesystem::path dir_;
-  std::vector<ServerProcess> servers_;
-};
-
-// ---- The run ----------------------------------------------------------------------------
-
 struct Options {
   std::vector<std::string> servers;
   bool embedded = false;
@@ -607,7 +455,6 @@ std::shared_ptr<v1::SceneInfo> LoadSceneEverywhere(
   for (size_t i = 0; i < stubs.size(); ++i) {
     threads.emplace_back([&, i] {
       grpc::ClientContext context;
-      context.set_wait_for_ready(true);
       context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(300));
       statuses[i] = stubs[i]->LoadScene(&context, request, &infos[i]);
     });
@@ -615,12 +462,12 @@ std::shared_ptr<v1::SceneInfo> LoadSceneEverywhere(
   for (std::thread& t : threads) t.join();
   for (size_t i = 0; i < stubs.size(); ++i) {
     if (!statuses[i].ok()) {
-      throw std::runtime_error("load_bench: LoadScene on " + addresses[i] + " failed: " +
+      throw std::runtime_error("LoadScene on " + addresses[i] + " failed: " +
                                StatusName(statuses[i].error_code()) + ": " +
                                statuses[i].error_message());
     }
     if (infos[i].scene_id() != infos[0].scene_id()) {
-      throw std::runtime_error("load_bench: " + addresses[i] + " returned scene id " +
+      throw std::runtime_error("" + addresses[i] + " returned scene id " +
                                infos[i].scene_id() + ", " + addresses[0] + " " +
                                infos[0].scene_id());
     }
@@ -654,7 +501,8 @@ int Run(const Options& o) {
     direct_scene = BuildScene(description);
     scene_json = {{"scene_id", direct_scene->info().scene_id()},
                   {"triangles", direct_scene->info().triangle_count()},
-                  {"build_s", Seconds(Clock::now() - setup)}};
+                  {"load_s", Seconds(Clock::now() - setup)},
+                  {"build_s", direct_scene->info().build_time_s()}};
     for (const SensorCase& s : sensors) {
       if (s.request.has_camera() && !direct_cameras) {
         direct_cameras = std::make_unique<CameraContextPool>(LoadShaderSources({}), 0);
@@ -679,7 +527,8 @@ int Run(const Options& o) {
     const auto info = LoadSceneEverywhere(stubs, addresses, description);
     scene_json = {{"scene_id", info->scene_id()},
                   {"triangles", info->triangle_count()},
-                  {"build_s", Seconds(Clock::now() - setup)}};
+                  {"load_s", Seconds(Clock::now() - setup)},
+                  {"build_s", info->build_time_s()}};
   }
   if (spawned) {
     for (ServerProcess& p : spawned->servers()) p.loaded = SampleProcess(p.pid);
@@ -688,13 +537,13 @@ int Run(const Options& o) {
   std::vector<std::unique_ptr<v1::RenderService::Stub>> stream_stubs;
   for (const auto& channel : channels) stream_stubs.push_back(v1::RenderService::NewStub(channel));
   const std::string scene_id = scene_json["scene_id"].get<std::string>();
+  const size_t streams = static_cast<size_t>(o.streams);
   std::vector<std::unique_ptr<StreamDriver>> drivers;
-  std::vector<std::vector<Tally>> direct_tallies(static_cast<size_t>(o.streams),
-                                                 std::vector<Tally>(sensors.size()));
-  std::vector<std::string> direct_errors(static_cast<size_t>(o.streams));
-  for (int i = 0; i < o.streams && !o.direct; ++i) {
+  std::vector<std::vector<Tally>> direct_tallies(streams, std::vector<Tally>(sensors.size()));
+  std::vector<std::string> direct_errors(streams);
+  for (size_t i = 0; i < streams && !o.direct; ++i) {
     drivers.push_back(std::make_unique<StreamDriver>(
-        stream_stubs[static_cast<size_t>(i) % stream_stubs.size()].get(), static_cast<uint32_t>(i),
+        stream_stubs[i % stream_stubs.size()].get(), static_cast<uint32_t>(i),
         static_cast<uint32_t>(o.window), sensors, o.cells, scene_id));
   }
 
@@ -705,15 +554,14 @@ int Run(const Options& o) {
   w.end = w.begin + std::chrono::duration_cast<Clock::duration>(
                         std::chrono::duration<double>(o.seconds));
   std::vector<std::thread> threads;
-  for (int i = 0; i < o.streams; ++i) {
+  for (size_t i = 0; i < streams; ++i) {
     if (o.direct) {
       threads.emplace_back([&, i] {
         RunDirectThread(*direct_scene, direct_cameras.get(), static_cast<uint32_t>(i), sensors,
-                        o.cells, w, &direct_tallies[static_cast<size_t>(i)],
-                        &direct_errors[static_cast<size_t>(i)]);
+                        o.cells, w, &direct_tallies[i], &direct_errors[i]);
       });
     } else {
-      threads.emplace_back([&, i] { drivers[static_cast<size_t>(i)]->Run(w); });
+      threads.emplace_back([&, i] { drivers[i]->Run(w); });
     }
   }
   std::this_thread::sleep_until(w.begin);
@@ -731,18 +579,16 @@ int Run(const Options& o) {
     for (ServerProcess& p : spawned->servers()) p.ended = SampleProcess(p.pid);
   }
 
-  // Merge.
   std::vector<Tally> totals(sensors.size());
   std::map<int, uint64_t> stream_errors;
   std::string first_error;
-  for (int i = 0; i < o.streams; ++i) {
-    const std::vector<Tally>& t =
-        o.direct ? direct_tallies[static_cast<size_t>(i)] : drivers[static_cast<size_t>(i)]->tallies();
+  for (size_t i = 0; i < streams; ++i) {
+    const std::vector<Tally>& t = o.direct ? direct_tallies[i] : drivers[i]->tallies();
     for (size_t s = 0; s < sensors.size(); ++s) totals[s].Merge(t[s]);
     if (o.direct) {
-      if (first_error.empty()) first_error = direct_errors[static_cast<size_t>(i)];
+      if (first_error.empty()) first_error = direct_errors[i];
     } else {
-      const StreamDriver& d = *drivers[static_cast<size_t>(i)];
+      const StreamDriver& d = *drivers[i];
       if (d.stream_status() != 0) {
         ++stream_errors[d.stream_status()];
         if (first_error.empty()) first_error = d.stream_message();
@@ -773,7 +619,8 @@ int Run(const Options& o) {
   }
   std::printf(", %d %s x window %d, %.1f s after %.1f s warm-up, terrain %d^2 (%.2f M triangles)\n",
               o.streams, o.direct ? "threads" : "streams", o.direct ? 1 : o.window, window_s,
-              o.warmup_s, o.cells, static_cast<double>(scene_json["triangles"].get<uint64_t>()) / 1e6);
+              o.warmup_s, o.cells,
+              static_cast<double>(scene_json["triangles"].get<uint64_t>()) / 1e6);
   std::printf("%-7s %-22s %8s %9s %8s %8s %8s %8s %7s\n", "sensor", "workload", "frames",
               "frames/s", "p50 ms", "p90 ms", "p99 ms", "max ms", "errors");
   for (size_t s = 0; s < sensors.size(); ++s) {
@@ -868,12 +715,16 @@ int main(int argc, char** argv) {
   std::string servers, sensors = "sss";
   o.render_server = std::filesystem::read_symlink("/proc/self/exe").parent_path() /
                     "../render_server/render_server";
-  auto* server_opt = app.add_option("--server", servers, "host:port[,host:port...] of running servers");
-  auto* embedded_opt = app.add_flag("--embedded", o.embedded, "a RenderServer in this process (in-process channel)");
+  auto* server_opt =
+      app.add_option("--server", servers, "host:port[,host:port...] of running servers");
+  auto* embedded_opt =
+      app.add_flag("--embedded", o.embedded, "a RenderServer in this process (in-process channel)");
   auto* direct_opt = app.add_flag("--direct", o.direct, "no gRPC: call the renderers directly");
-  auto* spawn_opt = app.add_option("--spawn-servers", o.spawn_servers, "start K render_server children on loopback")
+  auto* spawn_opt = app.add_option("--spawn-servers", o.spawn_servers,
+                                   "start K render_server children on loopback")
                         ->check(CLI::Range(1, 64));
-  app.add_option("--server-threads", o.server_threads, "--threads of spawned/embedded servers (0 = one per core)")
+  app.add_option("--server-threads", o.server_threads,
+                 "--threads of spawned/embedded servers (0 = one per core)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--render-server", o.render_server, "render_server binary for --spawn-servers")

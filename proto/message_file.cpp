@@ -42,8 +42,14 @@ bool IsJsonNumber(const std::string& s) {
   return std::regex_match(s, kNumber);
 }
 
+// libstdc++'s std::regex recurses once per character: an unquoted scalar of some 20 000
+// characters overflowed the stack (tests/fuzz/regressions). No number is that long; a longer
+// scalar stays a string and protobuf's JSON parser judges it.
+constexpr std::size_t kMaxNumberChars = 256;
+
 // YAML allows numbers JSON does not (leading '+', '.5', '5.'); normalise those.
 bool NormaliseYamlNumber(const std::string& s, std::string* json_number) {
+  if (s.size() > kMaxNumberChars) return false;
   if (IsJsonNumber(s)) {
     *json_number = s;
     return true;
@@ -102,6 +108,8 @@ void YamlToJson(const YAML::Node& node, std::string* out) {
       for (const auto& kv : node) {
         if (!first) out->push_back(',');
         first = false;
+        // A complex key ("? [a, b]") would make as<std::string>() throw a bare "bad conversion".
+        if (!kv.first.IsScalar()) throw YAML::Exception(kv.first.Mark(), "mapping keys must be field names");
         AppendJsonString(kv.first.as<std::string>(), out);
         out->push_back(':');
         YamlToJson(kv.second, out);
@@ -175,7 +183,11 @@ void ParseMessageText(std::string_view text, std::string_view source_name,
       throw std::runtime_error(name + ": expected a mapping of " +
                                out->GetDescriptor()->full_name() + " fields at the top level");
     }
-    YamlToJson(root, &json);
+    try {
+      YamlToJson(root, &json);
+    } catch (const YAML::Exception& e) {
+      throw std::runtime_error(name + ": line " + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+    }
   }
   google::protobuf::util::JsonParseOptions options;
   options.ignore_unknown_fields = false;

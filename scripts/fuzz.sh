@@ -65,10 +65,10 @@ LIMITS=(-timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048)
 mkdir -p "$BUILD_DIR/logs"
 failures=()
 
-report_artifacts() {  # target, log
-  local target="$1" log="$2" found=0
+report_artifacts() {  # target, log, marker (only artifacts newer than it are this run's)
+  local target="$1" log="$2" marker="$3" found=0
   for artifact in "$BUILD_DIR/findings/$target"/{crash,timeout,oom,leak}-*; do
-    [[ -e "$artifact" ]] || continue
+    [[ -e "$artifact" && "$artifact" -nt "$marker" ]] || continue
     echo "  reproducer: $artifact" >&2
     found=1
   done
@@ -87,13 +87,15 @@ if [[ "$FUZZ_SECONDS" -gt 0 ]]; then
     dict=()
     [[ -f "$ROOT/tests/fuzz/dict/$target.dict" ]] && dict=(-dict="$ROOT/tests/fuzz/dict/$target.dict")
     echo "fuzz.sh: $target for ${FUZZ_SECONDS} s" >&2
+    marker="$findings/.started"
+    touch "$marker"
     if "$BUILD_DIR/$target" -max_total_time="$FUZZ_SECONDS" -max_len="$(max_len "$target")" "${LIMITS[@]}" \
          "${dict[@]}" -artifact_prefix="$findings/" -print_final_stats=1 "$work" "$seeds" >"$log" 2>&1; then
       grep -E "^stat::number_of_executed_units|^stat::new_units_added" "$log" | tr '\n' ' ' | sed 's/^/  /' >&2
       echo >&2
     else
       echo "fuzz.sh: FINDING in $target" >&2
-      report_artifacts "$target" "$log"
+      report_artifacts "$target" "$log" "$marker"
       failures+=("$target")
     fi
   done

@@ -82,7 +82,12 @@ s = summary["cases"]
 overhead = 1.0 - s["a_grpc"]["fps_median"] / s["a_direct"]["fps_median"]
 ratio = s["b_two"]["fps_median"] / s["b_one"]["fps_median"]
 cpu_overhead = 1.0 - s["a_grpc"]["frames_per_cpu_s_median"] / s["a_direct"]["frames_per_cpu_s_median"]
+# Runs next to each other in time see about the same machine load: ratios per repetition.
+paired_overhead = statistics.median(1.0 - fps(g) / fps(d) for g, d in zip(cases["a_grpc"], cases["a_direct"]))
+paired_ratio = statistics.median(fps(t) / fps(o) for t, o in zip(cases["b_two"], cases["b_one"]))
 summary["overhead"] = overhead
+summary["paired_overhead"] = paired_overhead
+summary["paired_scale_out_ratio"] = paired_ratio
 summary["cpu_overhead"] = cpu_overhead
 summary["scale_out_ratio"] = ratio
 json.dump(summary, open(f"{out}/summary.json", "w"), indent=2)
@@ -96,8 +101,9 @@ for c in s:
           f"{', '.join(f'{x:.1f}' for x in v['fps'])}")
 print("  (server, client: cores busy in the window)")
 print(f"(a) gRPC overhead 1 - fps_grpc/fps_direct = {100 * overhead:.1f} %  (goal < 10 %); "
-      f"per CPU second {100 * cpu_overhead:.1f} %")
-print(f"(b) scale-out fps(2 servers x 1 thread) / fps(1 x 1) = {ratio:.2f}x  (goal >= 1.8x)")
+      f"per CPU second {100 * cpu_overhead:.1f} %; median of per-repetition ratios {100 * paired_overhead:.1f} %")
+print(f"(b) scale-out fps(2 servers x 1 thread) / fps(1 x 1) = {ratio:.2f}x  (goal >= 1.8x); "
+      f"median of per-repetition ratios {paired_ratio:.2f}x")
 if errors:
     print(f"{errors} requests failed")
     sys.exit(1)

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <stdexcept>
 
 #include <google/protobuf/util/json_util.h>
@@ -99,6 +100,27 @@ ResolvedFile ReadReferencedFile(const std::string& base_dir, const std::string& 
     path = found;
   }
   return {path.string(), ReadFileBytes(path.string())};
+}
+
+void AddImportedVehicles(const std::vector<std::pair<v1::VehicleSpec, v1::Pose>>& vehicles,
+                         ImportResult* result) {
+  std::set<std::string> used;
+  for (const auto& [vehicle, pose] : vehicles) {
+    std::string stem = SafeStem(vehicle.name());
+    for (int k = 2; used.count(stem); ++k) stem = SafeStem(vehicle.name()) + "_" + std::to_string(k);
+    used.insert(stem);
+    result->vehicles.push_back(vehicle);
+    result->vehicle_files.push_back("vehicles/" + stem + ".json");
+    if (vehicles.size() == 1) {
+      result->scenario.set_vehicle_file(result->vehicle_files.back());
+      *result->scenario.mutable_initial_pose_ned() = pose;
+    } else {
+      v1::VehicleRun* run = result->scenario.add_vehicles();
+      run->set_name(stem);
+      run->set_vehicle_file(result->vehicle_files.back());
+      *run->mutable_initial_pose_ned() = pose;
+    }
+  }
 }
 
 std::string SafeStem(const std::string& name) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bathyray/v1/scenario.pb.h"
@@ -52,6 +53,11 @@ struct ResolvedFile {
 ResolvedFile ReadReferencedFile(const std::string& base_dir, const std::string& name,
                                 const std::string& referrer, int line, const std::string& field,
                                 ImportReport* report);
+
+// Adds the vehicles (with their start poses) to result: vehicles/STEM.json each, the
+// single-vehicle scenario fields for one, vehicles[] (named by unique stems) for several.
+void AddImportedVehicles(const std::vector<std::pair<v1::VehicleSpec, v1::Pose>>& vehicles,
+                         ImportResult* result);
 
 // "name" made safe as a file stem: letters, digits, '_' and '-' kept, others '_'.
 std::string SafeStem(const std::string& name);

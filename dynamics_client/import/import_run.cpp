@@ -9,6 +9,7 @@
 #include "dynamics_client/import/subsim_import.h"
 #include "dynamics_client/mission/scene_file.h"
 #include "proto/message_file.h"
+#include "render_server/scene/text_scan.h"
 
 namespace bathyray {
 namespace {
@@ -65,15 +66,13 @@ RunSetup RunSetupFromImport(const ImportResult& result, const std::string& sourc
 static std::vector<std::string> NeptuneInputs(const std::string& path) {
   std::vector<std::string> inputs{path};
   const std::filesystem::path p(path);
-  std::string ext = p.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".mon") return inputs;
+  if (LowercaseExtension(path) != ".mon") return inputs;
   std::vector<std::string> robots;
   const std::filesystem::path dir = p.parent_path().empty() ? "." : p.parent_path();
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    std::string e = entry.path().extension().string();
-    for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (entry.is_regular_file() && e == ".uuv") robots.push_back(entry.path().string());
+    if (entry.is_regular_file() && LowercaseExtension(entry.path().string()) == ".uuv") {
+      robots.push_back(entry.path().string());
+    }
   }
   std::sort(robots.begin(), robots.end());
   inputs.insert(inputs.end(), robots.begin(), robots.end());

@@ -295,16 +295,13 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
                              Num(std::abs(kf)) + " m, so the backward moment is " +
                              Num(100.0 * (std::abs(kf) / std::abs(kb) - 1.0)) + " % off CQb");
         }
-        position = k * arm_dir;
+        position = k * arm_dir + Eigen::Vector3d::Zero();  // + 0: no -0 in files and notes
         report->Assume(file, cq_line, where + ".CQf",
                        "CQ about PA read as the thrust's moment about the CG (PA is "
                        "perpendicular to O): thruster placed at r = (CQf/CTf) (O x PA) = (" +
                            Num(position.x()) + ", " + Num(position.y()) + ", " +
                            Num(position.z()) + ") m, no reaction torque");
       }
-    }
-    for (int i = 0; i < 3; ++i) {
-      if (position(i) == 0.0) position(i) = 0.0;  // no -0 in the files
     }
     SetVector(position, t->mutable_position_body_m());
     placed.emplace_back(position, o);

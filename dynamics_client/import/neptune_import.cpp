@@ -10,21 +10,16 @@
 
 #include "dynamics_client/import/mesh_export.h"
 #include "dynamics_client/import/neptune_text.h"
-#include "dynamics_client/import/vrml_reader.h"
+#include "dynamics_client/import/import_mesh.h"
 #include "dynamics_client/import/y_up_frame.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
+#include "render_server/scene/text_scan.h"
 
 namespace bathyray {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-
-std::string LowerExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 [[noreturn]] void Fail(const std::string& file, int line, const std::string& message) {
   throw std::runtime_error(SourceLocation(file, line) + ": " + message);
@@ -88,27 +83,6 @@ v1::SensorConfig ImportSensor(const NeptuneEntry& e, const std::string& file,
   return sensor;
 }
 
-void AddScenarioVehicles(const std::vector<std::pair<v1::VehicleSpec, v1::Pose>>& robots,
-                         ImportResult* result) {
-  std::set<std::string> used;
-  for (const auto& [vehicle, pose] : robots) {
-    std::string stem = SafeStem(vehicle.name());
-    for (int k = 2; used.count(stem); ++k) stem = SafeStem(vehicle.name()) + "_" + std::to_string(k);
-    used.insert(stem);
-    result->vehicles.push_back(vehicle);
-    result->vehicle_files.push_back("vehicles/" + stem + ".json");
-    if (robots.size() == 1) {
-      result->scenario.set_vehicle_file(result->vehicle_files.back());
-      *result->scenario.mutable_initial_pose_ned() = pose;
-    } else {
-      v1::VehicleRun* run = result->scenario.add_vehicles();
-      run->set_name(stem);
-      run->set_vehicle_file(result->vehicle_files.back());
-      *run->mutable_initial_pose_ned() = pose;
-    }
-  }
-}
-
 void ImportMon(const std::string& path, const NeptuneOptions& options, ImportResult* result) {
   ImportReport* report = &result->report;
   const std::string text = ReadFileBytes(path);
@@ -145,7 +119,7 @@ void ImportMon(const std::string& path, const NeptuneOptions& options, ImportRes
     } else {
       report->Assume(path, e.line, e.key + ".scale", "not given: 1");
     }
-    const TriangleMesh mesh_file = ReadVrmlTriangles(wrl.content, wrl.path);
+    const TriangleMesh mesh_file = ReadImportMesh(wrl.content, wrl.path);
     if (e.key == "world") {
       if (have_world) Fail(path, e.line, "a second world block (one topography per .MON)");
       have_world = true;
@@ -191,7 +165,7 @@ void ImportMon(const std::string& path, const NeptuneOptions& options, ImportRes
       object->mutable_mesh()->set_name(name);
       object->mutable_mesh()->set_content(obj);
       object->set_scale(scale);
-      object->set_material("objects");
+      object->set_material("object");
       if (keys.count("position")) {
         *object->mutable_pose_ned() = NeptuneWorldPose(NeptuneNumbers(*keys["position"], 6, path));
         report->Assume(path, keys["position"]->line, "object " + stem + ".position",
@@ -223,13 +197,13 @@ v1::Pose NeptuneWorldPose(const std::vector<double>& v) {
 }
 
 bool IsNeptuneVehicleFile(const std::string& path) {
-  const std::string ext = LowerExtension(path);
+  const std::string ext = LowercaseExtension(path);
   return ext == ".dyn" || ext == ".uuv";
 }
 
 bool IsNeptunePath(const std::string& path) {
   return std::filesystem::is_directory(path) || IsNeptuneVehicleFile(path) ||
-         LowerExtension(path) == ".mon";
+         LowercaseExtension(path) == ".mon";
 }
 
 NeptuneUuv ImportNeptuneUuv(const std::string& path, const NeptuneOptions& options,
@@ -287,7 +261,7 @@ NeptuneUuv ImportNeptuneUuv(const std::string& path, const NeptuneOptions& optio
 
 v1::VehicleSpec ImportNeptuneVehicleFile(const std::string& path, const NeptuneOptions& options,
                                          ImportReport* report) {
-  if (LowerExtension(path) == ".uuv") return ImportNeptuneUuv(path, options, report).vehicle;
+  if (LowercaseExtension(path) == ".uuv") return ImportNeptuneUuv(path, options, report).vehicle;
   return ImportNeptuneDyn(ReadFileBytes(path), path, Stem(path), options, report);
 }
 
@@ -297,7 +271,7 @@ ImportResult ImportNeptune(const std::vector<std::string>& paths, const NeptuneO
     if (std::filesystem::is_directory(p)) {
       std::vector<std::string> found;
       for (const auto& entry : std::filesystem::directory_iterator(p)) {
-        const std::string ext = LowerExtension(entry.path().string());
+        const std::string ext = LowercaseExtension(entry.path().string());
         if (entry.is_regular_file() && (ext == ".mon" || ext == ".uuv")) found.push_back(entry.path().string());
       }
       std::sort(found.begin(), found.end());
@@ -311,7 +285,7 @@ ImportResult ImportNeptune(const std::vector<std::string>& paths, const NeptuneO
   std::string mon;
   std::vector<std::pair<v1::VehicleSpec, v1::Pose>> robots;
   for (const std::string& f : files) {
-    const std::string ext = LowerExtension(f);
+    const std::string ext = LowercaseExtension(f);
     if (ext == ".mon") {
       if (!mon.empty()) throw std::invalid_argument("two NEPTUNE worlds: " + mon + " and " + f);
       mon = f;
@@ -333,7 +307,7 @@ ImportResult ImportNeptune(const std::vector<std::string>& paths, const NeptuneO
   result.report.Assume(files.front(), 0, "duration",
                        "NEPTUNE runs until stopped: scenario duration_s = " +
                            ExactNumber(kImportedDurationS) + " s, no thruster commands");
-  AddScenarioVehicles(robots, &result);
+  AddImportedVehicles(robots, &result);
   if (!mon.empty()) {
     ImportMon(mon, options, &result);
     result.scenario.set_scene_file(result.scene_file);

@@ -17,7 +17,8 @@
 //                         roll pitch yaw in degrees: pitch -90 looks down body +z);
 //                         inc_z (the cone's cross step) is not mapped: rays fill the cone
 // .MON (Fig. 7):
-//   world< <F.wrl> scale <s> resolution <r> >  the topography: VRML read with Coin3D,
+//   world< <F.wrl> scale <s> resolution <r> >  the topography: VRML read with Coin3D
+//                         (other mesh formats with Assimp, import_mesh.h),
 //                         scaled by s, turned to NED, sampled into a grid of r-metre
 //                         cells (as NEPTUNE converts it to a bathymetry grid) and written
 //                         as terrain/NAME.asc

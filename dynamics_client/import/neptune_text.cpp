@@ -88,13 +88,11 @@ class Parser {
     throw std::runtime_error(SourceLocation(file_, line) + ": " + message);
   }
 
-  // After a '<' at pos_: true when another '<' comes before the next '>'.
+  // After a '<' at pos_: a block opens when the '<' ends its line (sensor <NAME><,
+  // world<); a value group has its content on the line it opens.
   bool OpensBlock() const {
-    for (size_t k = pos_ + 1; k < t_.size(); ++k) {
-      if (t_[k].kind == Token::kOpen) return true;
-      if (t_[k].kind == Token::kClose || t_[k].kind == Token::kEnd) return false;
-    }
-    return false;
+    const Token& next = t_[pos_ + 1];
+    return next.kind != Token::kEnd && next.line > t_[pos_].line;
   }
 
   NeptuneValue Value() {

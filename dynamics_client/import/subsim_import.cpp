@@ -16,22 +16,18 @@
 #include <pugixml.hpp>
 
 #include "dynamics_client/dynamics/vehicle_model.h"
-#include "dynamics_client/import/assimp_reader.h"
+#include "dynamics_client/import/import_mesh.h"
 #include "dynamics_client/import/mesh_export.h"
 #include "dynamics_client/import/neptune_import.h"
 #include "dynamics_client/import/y_up_frame.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
+#include "render_server/scene/text_scan.h"
 
 namespace bathyray {
 namespace {
 
 constexpr double kDefaultGravityMps2 = 9.81;
-
-std::string Lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 // One parsed XML file with line lookup for its nodes.
 class XmlFile {
@@ -205,7 +201,7 @@ ObjectGraphics ReadGraphics(const XmlFile& x, const pugi::xml_node& graphics, bo
   if (const pugi::xml_node o = x.Child(graphics, "Origin", false)) origin = x.Vector(o);
   const ResolvedFile f = ReadReferencedFile(x.dir(), g.model_name, x.path(), x.Line(model),
                                             "Graphics.Model.file", x.report());
-  TriangleMesh m = ScaledMesh(ReadAssimpTriangles(f.content, f.path), scale);
+  TriangleMesh m = ScaledMesh(ReadImportMesh(f.content, f.path), scale);
   for (Eigen::Vector3f& v : m.vertices_m) v += origin.cast<float>();
   g.mesh_ned = TransformedMesh(m, NedFromYUp(), 1.0);
   return g;
@@ -500,6 +496,11 @@ VehicleRead ReadSubmarine(const XmlFile& x, const World& world, const SubSimOpti
                      " N, B = rho g V = " + ExactNumber(v.buoyancy_n()) +
                      " N, inertia of the solids about the origin, CB at the volume centre");
   report->Assume(x.path(), prim_line, "added_mass", "SubSim models none: zero");
+  if (v.buoyancy_n() > 1.5 * v.weight_n()) {
+    report->Assume(x.path(), prim_line, "buoyancy",
+                   "B is " + ExactNumber(v.buoyancy_n() / v.weight_n()) +
+                       " x W: the vehicle floats high (the primitives' mass and volume as given)");
+  }
   v1::Matrix6* d = v.mutable_linear_damping();
   for (int i = 0; i < 3; ++i) d->add_values(body.mass_kg * world.linear_viscosity_per_s);
   for (int i = 0; i < 3; ++i) d->add_values(I(i, i) * world.angular_viscosity_per_s);
@@ -659,7 +660,7 @@ void AddWorldObject(const XmlFile& x, uint32_t id, ImportResult* result, std::se
   object->mutable_mesh()->set_name(file);
   object->mutable_mesh()->set_content(obj);
   object->set_scale(1.0);
-  object->set_material("objects");
+  object->set_material("object");
   *object->mutable_pose_ned() = MakePoseProto(NedFromYUp(origin) + Eigen::Vector3d::Zero(), RollPitchYaw{});
   if (const pugi::xml_node physics = x.Child(root, "Physics", false)) {
     report->NotMapped(x.path(), x.Line(physics), "Physics",
@@ -673,7 +674,7 @@ void AddWorldObject(const XmlFile& x, uint32_t id, ImportResult* result, std::se
 }  // namespace
 
 bool IsSubSimFile(const std::string& path) {
-  return Lower(std::filesystem::path(path).extension().string()) == ".sub";
+  return LowercaseExtension(path) == ".sub";
 }
 
 ImportResult ImportSubSim(const std::string& sub_path, const SubSimOptions& options) {
@@ -759,23 +760,9 @@ ImportResult ImportSubSim(const std::string& sub_path, const SubSimOptions& opti
   result.scenario.set_duration_s(kImportedDurationS);
   report->Assume(sub_path, 0, "duration",
                  "SubSim runs until stopped: scenario duration_s = " + ExactNumber(kImportedDurationS) + " s");
-  std::set<std::string> used;
-  for (const VehicleRead& s : subs) {
-    std::string stem = SafeStem(s.vehicle.name());
-    for (int k = 2; used.count(stem); ++k) stem = SafeStem(s.vehicle.name()) + "_" + std::to_string(k);
-    used.insert(stem);
-    result.vehicles.push_back(s.vehicle);
-    result.vehicle_files.push_back("vehicles/" + stem + ".json");
-    if (subs.size() == 1) {
-      result.scenario.set_vehicle_file(result.vehicle_files.back());
-      *result.scenario.mutable_initial_pose_ned() = s.initial_pose_ned;
-    } else {
-      v1::VehicleRun* run = result.scenario.add_vehicles();
-      run->set_name(stem);
-      run->set_vehicle_file(result.vehicle_files.back());
-      *run->mutable_initial_pose_ned() = s.initial_pose_ned;
-    }
-  }
+  std::vector<std::pair<v1::VehicleSpec, v1::Pose>> vehicles;
+  for (const VehicleRead& v : subs) vehicles.emplace_back(v.vehicle, v.initial_pose_ned);
+  AddImportedVehicles(vehicles, &result);
   result.scene.set_name(std::filesystem::path(world.file).stem().string());
   result.scenario.set_scene_file(result.scene_file);
   return result;

@@ -592,6 +592,7 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
   summary.scenario_name = scenario.name();
   const std::shared_ptr<const SceneBundle> scene = MakeSceneBundle(setup);
   summary.scene_id = scene->scene_id;
+  connection.WaitUntilReachable(std::chrono::milliseconds(5000));
 
   const double dt_s = scenario.step_s() > 0.0 ? scenario.step_s() : kDefaultStepS;
   const auto steps = static_cast<uint64_t>(std::llround(scenario.duration_s() / dt_s));

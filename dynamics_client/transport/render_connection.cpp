@@ -120,6 +120,14 @@ std::unique_ptr<RenderConnection> RenderConnection::Open(const std::string& serv
   return connection;
 }
 
+void RenderConnection::WaitUntilReachable(std::chrono::milliseconds timeout) const {
+  if (embedded()) return;
+  if (!channel_->WaitForConnected(std::chrono::system_clock::now() + timeout)) {
+    throw std::runtime_error("no render server of " + description_ + " is reachable (waited " +
+                             std::to_string(timeout.count()) + " ms)");
+  }
+}
+
 void RenderConnection::PrepareContext(grpc::ClientContext* context) const {
   AddCallToken(token_, context);
 }

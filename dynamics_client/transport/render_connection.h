@@ -8,6 +8,7 @@
 // addresses is balanced the same way.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -32,6 +33,9 @@ class RenderConnection {
   v1::RenderService::Stub& stub() { return *stub_; }
   bool embedded() const { return embedded_ != nullptr; }
   const std::string& description() const { return description_; }
+  // Throws std::runtime_error naming the servers when none of them accepts a
+  // connection within `timeout` (a run fails clearly instead of failing every frame).
+  void WaitUntilReachable(std::chrono::milliseconds timeout) const;
   // Adds what every call carries (the shared token).
   void PrepareContext(grpc::ClientContext* context) const;
   // Streams worth keeping open: two per server address (one for the embedded service).

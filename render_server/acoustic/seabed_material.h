@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace bathyray {
@@ -19,8 +20,13 @@ namespace bathyray {
 enum class SeabedMaterial { kMud, kSand, kGravel, kRock, kObject };
 
 // "mud", "sand", "gravel", "rock", "object", in any letter case; "" is sand (the terrain
-// default of scene.proto). nullopt for any other name.
+// default of scene.proto). The man-made materials "steel", "iron", "aluminium", "metal",
+// "concrete", "rubber", "plastic", "wood" are "object". nullopt for any other name:
+// scenes naming one are refused (scene_builder.h).
 std::optional<SeabedMaterial> ParseSeabedMaterial(std::string_view name);
+
+// Every name ParseSeabedMaterial accepts, comma separated, for error messages.
+std::string KnownMaterialNames();
 
 // The lower-case name ParseSeabedMaterial accepts.
 std::string_view MaterialName(SeabedMaterial material);

@@ -46,6 +46,12 @@ SoundSpeedProfile SoundSpeedProfile::Make(std::vector<double> depth_m,
       os << "must be strictly greater than depth_m[" << i - 1 << "] = " << depth_m[i - 1];
       ThrowBadPoint("depth_m", i, depth_m[i], os.str().c_str());
     }
+    if (i > 0 && depth_m[i] - depth_m[i - 1] < kMinSoundSpeedLayerM) {
+      std::ostringstream os;
+      os.precision(17);
+      os << "must be at least " << kMinSoundSpeedLayerM << " m below depth_m[" << i - 1 << "] = " << depth_m[i - 1];
+      ThrowBadPoint("depth_m", i, depth_m[i], os.str().c_str());
+    }
     if (!(std::isfinite(speed_mps[i]) && speed_mps[i] >= kMinSoundSpeedMps &&
           speed_mps[i] <= kMaxSoundSpeedMps)) {
       ThrowBadPoint("speed_mps", i, speed_mps[i], "must be finite and in [1300, 1800] m/s");

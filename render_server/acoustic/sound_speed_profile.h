@@ -20,6 +20,9 @@ namespace bathyray {
 // Lowest and highest sound speed accepted (sea water spans about 1400 to 1600 m/s).
 inline constexpr double kMinSoundSpeedMps = 1300.0;
 inline constexpr double kMaxSoundSpeedMps = 1800.0;
+// Thinnest layer between two points, m. Thinner ones make gradients so steep (up to
+// 500 (m/s) / 1e-308 m) that the arc arithmetic overflows and a ray is never finished.
+inline constexpr double kMinSoundSpeedLayerM = 1e-3;
 
 // c(z) = top_speed_mps + gradient_per_s * (z - top_depth_m) for z in [top_depth_m,
 // bottom_depth_m]. bottom_depth_m is +inf for the deepest layer (whose gradient is 0).
@@ -38,9 +41,9 @@ class SoundSpeedProfile {
  public:
   // depth_m[i] (m, positive down) and speed_mps[i] (m/s) are the profile's points.
   // Throws std::invalid_argument naming the offending index and value unless the two
-  // vectors have the same size >= 1, every depth is finite, >= 0 and strictly greater
-  // than the previous one, and every speed is finite and in
-  // [kMinSoundSpeedMps, kMaxSoundSpeedMps].
+  // vectors have the same size >= 1, every depth is finite, >= 0, strictly greater than
+  // the previous one and at least kMinSoundSpeedLayerM below it, and every speed is
+  // finite and in [kMinSoundSpeedMps, kMaxSoundSpeedMps].
   static SoundSpeedProfile Make(std::vector<double> depth_m, std::vector<double> speed_mps);
 
   // True when every point has the same speed (one layer, straight rays).

@@ -1,6 +1,8 @@
 #include "render_server/scene/embree_scene.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
@@ -12,6 +14,21 @@ namespace {
 
 void ReportEmbreeError(void* /*user*/, RTCError code, const char* message) {
   std::fprintf(stderr, "embree error %d: %s\n", static_cast<int>(code), message ? message : "");
+}
+
+// Embree asserts that a ray is valid (RayK::valid(): every origin and direction component
+// within FLT_LARGE = 1.844e18 in magnitude, tnear and tfar not NaN), and Debian's
+// libembree3 keeps its assertions: one such ray would abort the whole server. A pose
+// that is finite as a double can still be out there (or infinite as a float), so rays
+// Embree would refuse are misses and never reach it.
+constexpr float kEmbreeLargest = 1.844e18f;
+
+bool EmbreeAcceptsOrigin(const Eigen::Vector3f& origin_W, float max_distance_m) {
+  return (origin_W.array().abs() <= kEmbreeLargest).all() && !std::isnan(max_distance_m);
+}
+
+bool EmbreeAcceptsDirection(const Eigen::Vector3f& direction_W) {
+  return (direction_W.array().abs() <= kEmbreeLargest).all();
 }
 
 }  // namespace
@@ -79,6 +96,7 @@ EmbreeScene::~EmbreeScene() {
 
 RayHit EmbreeScene::Intersect(const Eigen::Vector3f& origin_W, const Eigen::Vector3f& direction_W,
                               float max_distance_m) const {
+  if (!EmbreeAcceptsOrigin(origin_W, max_distance_m) || !EmbreeAcceptsDirection(direction_W)) return RayHit{};
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit query;
@@ -117,12 +135,16 @@ void EmbreeScene::IntersectFan(const Eigen::Vector3f& origin_W,
   alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[16];
   const size_t n = directions_W.size();
+  if (!EmbreeAcceptsOrigin(origin_W, max_distance_m)) {
+    std::fill(hits.begin(), hits.begin() + static_cast<std::ptrdiff_t>(n), RayHit{});
+    return;
+  }
   for (size_t base = 0; base < n; base += 16) {
     const size_t count = std::min<size_t>(16, n - base);
     for (size_t k = 0; k < 16; ++k) {
       const bool live = k < count;
-      valid[k] = live ? -1 : 0;
       const Eigen::Vector3f& d = directions_W[live ? base + k : base];
+      valid[k] = live && EmbreeAcceptsDirection(d) ? -1 : 0;
       packet.ray.org_x[k] = origin_W.x();
       packet.ray.org_y[k] = origin_W.y();
       packet.ray.org_z[k] = origin_W.z();

@@ -39,7 +39,8 @@ class EmbreeScene {
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
   // First hit of the ray origin + t * direction for t in [0, max_distance_m].
-  // direction_W must be unit length.
+  // direction_W must be unit length. A ray Embree cannot trace (a component of the origin
+  // or direction beyond 1.844e18 or not finite, a NaN max_distance_m) is a miss.
   RayHit Intersect(const Eigen::Vector3f& origin_W, const Eigen::Vector3f& direction_W,
                    float max_distance_m) const;
 

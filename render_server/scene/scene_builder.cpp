@@ -1,5 +1,6 @@
 #include "render_server/scene/scene_builder.h"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <set>
@@ -7,6 +8,7 @@
 
 #include "proto/content_hash.h"
 #include "proto/proto_conversions.h"
+#include "render_server/acoustic/seabed_material.h"
 #include "render_server/scene/object_mesh.h"
 #include "render_server/scene/terrain_loader.h"
 #include "render_server/scene/text_scan.h"
@@ -44,6 +46,11 @@ std::string ReadServerFile(const std::filesystem::path& terrains_dir, const std:
 void ResolveFile(const std::filesystem::path& terrains_dir, const std::string& field,
                  bool wants_sidecar, v1::SceneFile* file) {
   if (file->name().empty()) throw SceneInputError(field + ".name must be set");
+  // A NUL would cut the name short in every error message (what()) and in the path opened.
+  const auto is_control = [](char c) { return static_cast<unsigned char>(c) < 0x20; };
+  if (std::any_of(file->name().begin(), file->name().end(), is_control)) {
+    throw SceneInputError(field + ".name " + Quoted(file->name()) + " contains a control character");
+  }
   if (file->content().empty()) {
     file->set_content(ReadServerFile(terrains_dir, file->name(), field));
   }
@@ -80,10 +87,18 @@ std::string ValidateSceneDescription(const v1::SceneDescription& scene) {
       !std::isfinite(scene.terrain().origin_easting_m())) {
     return "scene.terrain.origin_northing_m/origin_easting_m must be finite";
   }
+  if (!ParseSeabedMaterial(scene.terrain().material())) {
+    return "scene.terrain.material '" + scene.terrain().material() +
+           "' is unknown (known: " + KnownMaterialNames() + ")";
+  }
   std::set<uint32_t> ids;
   for (int i = 0; i < scene.objects_size(); ++i) {
     const v1::SceneObject& object = scene.objects(i);
     const std::string field = "scene.objects[" + std::to_string(i) + "]";
+    if (!ParseSeabedMaterial(object.material())) {
+      return field + ".material '" + object.material() + "' is unknown (known: " +
+             KnownMaterialNames() + ")";
+    }
     if (object.id() == 0) return field + ".id must be >= 1 (0 is the seabed)";
     if (!ids.insert(object.id()).second) {
       return field + ".id " + std::to_string(object.id()) + " is used twice";
@@ -153,6 +168,14 @@ std::shared_ptr<const Scene> BuildScene(const v1::SceneDescription& scene) {
     const TriangleMesh mesh_O = ParseObjectMesh(object.mesh().content(), object.mesh().name());
     const double scale = object.scale() == 0.0 ? 1.0 : object.scale();
     AppendTransformed(mesh_O, ToEigen(object.pose_ned()), scale, &placed.mesh_W);
+    // Scale and pose are finite doubles, but a placed vertex is a float.
+    const auto finite = [](const Eigen::Vector3f& p_W) { return p_W.allFinite(); };
+    if (!std::all_of(placed.mesh_W.vertices_m.begin(), placed.mesh_W.vertices_m.end(), finite)) {
+      std::ostringstream os;
+      os << object.mesh().name() << ": scale " << scale
+         << " and pose_ned place vertices beyond the float range (about 3.4e38 m)";
+      throw SceneInputError(os.str());
+    }
     meshes.push_back(std::move(placed));
   }
   const double parse_time_s =

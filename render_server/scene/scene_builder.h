@@ -27,8 +27,9 @@ class SceneFileMissing : public std::runtime_error {
 };
 
 // Fills in the content of every file given by name only, read from terrains_dir.
-// Names must be relative and stay inside terrains_dir. An empty terrains_dir means
-// the server serves no files: every file must come with its content.
+// Names must be relative, stay inside terrains_dir and hold no control characters
+// (SceneInputError otherwise). An empty terrains_dir means the server serves no files:
+// every file must come with its content.
 void ResolveSceneFiles(const std::filesystem::path& terrains_dir, v1::SceneDescription* scene);
 
 // "" or a message naming the field: terrain given, object ids >= 1 and unique, poses
@@ -39,7 +40,8 @@ std::string ValidateSceneDescription(const v1::SceneDescription& scene);
 // object ids, poses, scales, materials; not the scene name). Needs resolved files.
 std::string ComputeSceneId(const v1::SceneDescription& scene);
 
-// Parses and builds. `scene` must be resolved and valid.
+// Parses and builds. `scene` must be resolved and valid. Throws SceneInputError naming
+// the mesh file when an object's scale and pose put a vertex beyond the float range.
 std::shared_ptr<const Scene> BuildScene(const v1::SceneDescription& scene);
 
 }  // namespace bathyray

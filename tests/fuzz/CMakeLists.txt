@@ -82,9 +82,13 @@ add_library(fuzz_proto STATIC
 target_include_directories(fuzz_proto PUBLIC ${BATHYRAY_ROOT})
 target_link_libraries(fuzz_proto PUBLIC fuzz_proto_gen Eigen3::Eigen OpenSSL::Crypto yaml-cpp)
 
-# Scene readers. The two CGAL translation units (object_mesh, xyz_soundings) are the
-# slow ones to compile.
-add_library(fuzz_scene STATIC
+# The server sources the targets call: scene readers and builder (the two CGAL
+# translation units, object_mesh and xyz_soundings, are the slow ones to compile),
+# request validation and what it calls (beam patterns, signal specs, sound-speed
+# profiles, side-scan ray budgets, Jerlov water names, camera params), and the acoustic
+# renderers fuzz_render_request runs. One library, since these folders call each other.
+file(GLOB BATHYRAY_FUZZ_ACOUSTIC_SRCS CONFIGURE_DEPENDS ${BATHYRAY_ROOT}/render_server/acoustic/*.cpp)
+add_library(fuzz_server STATIC
   ${BATHYRAY_ROOT}/render_server/scene/text_scan.cpp
   ${BATHYRAY_ROOT}/render_server/scene/elevation_grid.cpp
   ${BATHYRAY_ROOT}/render_server/scene/triangle_mesh.cpp
@@ -95,27 +99,21 @@ add_library(fuzz_scene STATIC
   ${BATHYRAY_ROOT}/render_server/scene/terrain_loader.cpp
   ${BATHYRAY_ROOT}/render_server/scene/scene_builder.cpp
   ${BATHYRAY_ROOT}/render_server/scene/scene.cpp
-  ${BATHYRAY_ROOT}/render_server/scene/embree_scene.cpp)
-target_link_libraries(fuzz_scene PUBLIC fuzz_proto embree CGAL::CGAL opencv_core opencv_imgcodecs
-  yaml-cpp Threads::Threads)
-
-# Request validation and what it calls (beam patterns, signal specs, side-scan ray budget,
-# Jerlov water names, camera params).
-file(GLOB BATHYRAY_FUZZ_ACOUSTIC_SRCS CONFIGURE_DEPENDS ${BATHYRAY_ROOT}/render_server/acoustic/*.cpp)
-add_library(fuzz_service STATIC
+  ${BATHYRAY_ROOT}/render_server/scene/embree_scene.cpp
   ${BATHYRAY_ROOT}/render_server/service/request_validation.cpp
   ${BATHYRAY_ROOT}/render_server/camera/jerlov_water.cpp
   ${BATHYRAY_ROOT}/render_server/camera/camera_params.cpp
   ${BATHYRAY_ROOT}/render_server/camera/camera_projection.cpp
   ${BATHYRAY_FUZZ_ACOUSTIC_SRCS})
-target_link_libraries(fuzz_service PUBLIC fuzz_scene)
+target_link_libraries(fuzz_server PUBLIC fuzz_proto embree CGAL::CGAL opencv_core opencv_imgcodecs
+  yaml-cpp Threads::Threads)
 
 set(BATHYRAY_FUZZ_TARGETS
   fuzz_render_request fuzz_scene_description fuzz_message_file
   fuzz_esri_ascii fuzz_png_heightmap fuzz_png_sidecar fuzz_xyz_soundings fuzz_obj fuzz_ply fuzz_off)
 foreach(target ${BATHYRAY_FUZZ_TARGETS})
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE fuzz_service)
+  target_link_libraries(${target} PRIVATE fuzz_server)
   target_link_options(${target} PRIVATE ${BATHYRAY_FUZZ_LINK_FLAGS})
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Werror)
 endforeach()

@@ -15,6 +15,8 @@
 #include <string_view>
 #include <typeinfo>
 
+#include <google/protobuf/stubs/logging.h>
+
 #include "bathyray/v1/render_service.pb.h"
 #include "proto/proto_conversions.h"
 #include "render_server/acoustic/echo_sounder.h"
@@ -125,6 +127,13 @@ void UseAccepted(const bathyray::v1::RenderRequest& request) {
 }
 
 }  // namespace
+
+// protobuf logs every string field that is not UTF-8 as it refuses the message; at
+// thousands of inputs a second that is only noise.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  google::protobuf::SetLogHandler(nullptr);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   bathyray::v1::RenderRequest request;

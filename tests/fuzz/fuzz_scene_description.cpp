@@ -13,6 +13,8 @@
 #include <string_view>
 #include <typeinfo>
 
+#include <google/protobuf/stubs/logging.h>
+
 #include "bathyray/v1/scene.pb.h"
 #include "render_server/scene/scene_builder.h"
 #include "render_server/scene/scene_error.h"
@@ -46,6 +48,13 @@ void CheckScene(const bathyray::Scene& built) {
 }
 
 }  // namespace
+
+// protobuf logs every string field that is not UTF-8 as it refuses the message; at
+// thousands of inputs a second that is only noise.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  google::protobuf::SetLogHandler(nullptr);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   bathyray::v1::SceneDescription scene;

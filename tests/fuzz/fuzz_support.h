@@ -1,9 +1,10 @@
 // What the libFuzzer harnesses count as a finding besides a crash, a sanitizer report, a
 // hang (-timeout) or too much memory (-rss_limit_mb, -malloc_limit_mb):
 //   - an exception other than the one the entry point documents (RunGuarded);
-//   - an error message that does not name its source, or is not UTF-8: messages travel in
-//     proto3 string fields (RenderResult.status_message), which must hold UTF-8, and the
-//     design promises that every error names the file (CheckErrorMessage);
+//   - an error message that does not name its source, or (for what the server sends) is
+//     not UTF-8: server messages travel in proto3 string fields (RenderResult.status_message),
+//     which must hold UTF-8, and the design promises that every error names the file or
+//     field (CheckErrorMessage);
 //   - a loader result that breaks the TriangleMesh contract: a non-finite vertex or a
 //     triangle index out of range (CheckMesh).
 // A finding prints one line starting "bathyray fuzz finding:" and aborts, so libFuzzer
@@ -62,22 +63,23 @@ inline bool IsUtf8(std::string_view text) {
   return true;
 }
 
-// The message must start with `source` (the file name, or the field path) and be UTF-8.
-inline void CheckErrorMessage(std::string_view message, std::string_view source) {
-  if (!IsUtf8(message)) Finding("error message is not UTF-8: " + std::string(message));
+// The message must start with `source` (the file name, or the field path) and, unless it
+// only ever reaches a terminal (require_utf8 false), be UTF-8.
+inline void CheckErrorMessage(std::string_view message, std::string_view source, bool require_utf8 = true) {
+  if (require_utf8 && !IsUtf8(message)) Finding("error message is not UTF-8: " + std::string(message));
   if (message.substr(0, source.size()) != source) {
     Finding("error message does not start with '" + std::string(source) + "': " + std::string(message));
   }
 }
 
-// Runs body(); an exception of type Allowed has its message checked against source, any
-// other exception is a finding.
+// Runs body(); an exception of type Allowed has its message checked against source (see
+// CheckErrorMessage), any other exception is a finding.
 template <typename Allowed, typename Body>
-void RunGuarded(std::string_view source, Body&& body) {
+void RunGuarded(std::string_view source, Body&& body, bool require_utf8 = true) {
   try {
     body();
   } catch (const Allowed& e) {
-    CheckErrorMessage(e.what(), source);
+    CheckErrorMessage(e.what(), source, require_utf8);
   } catch (const std::exception& e) {
     Finding(std::string("undocumented exception ") + typeid(e).name() + ": " + e.what());
   } catch (...) {

@@ -83,7 +83,7 @@ write("fuzz_ply", "triangle_extra_props.ply",
 write("fuzz_off", "box_2x2x1.off", (ROOT / "terrains" / "objects" / "box_2x2x1.off").read_bytes())
 write("fuzz_off", "tetra_coff.off",
       "COFF\n4 4 6\n0 0 0 255 0 0\n1 0 0 0 255 0\n0 1 0 0 0 255\n0 0 1 9 9 9\n"
-      "3 0 2 1\n3 0 1 3\n3 1 2 3 10 20 30\n3 2 0 3\n")
+      "3 0 2 1 90 90 90\n3 0 1 3 0 0 0\n3 1 2 3 10 20 30\n3 2 0 3 255 255 255\n")
 write("fuzz_off", "quad_noff_counts_inline.off", "NOFF 4 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n1 1 0 0 0 1\n0 1 0 0 0 1\n4 0 1 2 3\n")
 write("fuzz_off", "pentagon.off", "OFF\n5 1 5\n0 0 0\n2 0 0\n2 1 0\n1 2 0\n0 1 0\n5 0 1 2 3 4\n")
 

@@ -65,8 +65,12 @@ TEST(NeptuneImportTest, UrisUuvSensorsAndPose) {
     EXPECT_TRUE(report.Mentions(field)) << field;
   }
   for (const ImportNote& n : report.notes()) {
-    if (n.field == "radius") EXPECT_EQ(n.line, 4);
-    if (n.field == "sensor forward.inc_z") EXPECT_EQ(n.line, 17);
+    if (n.field == "radius") {
+      EXPECT_EQ(n.line, 4);
+    }
+    if (n.field == "sensor forward.inc_z") {
+      EXPECT_EQ(n.line, 17);
+    }
   }
   // uris.dyn is found as URIS.DYN (NEPTUNE ran on Windows), with a note.
   EXPECT_TRUE(report.Mentions("dynamic"));
@@ -134,29 +138,66 @@ TEST(NeptuneImportTest, RunFliesTheDynDirectly) {
 TEST(NeptuneImportTest, MalformedMonNamesFileAndLine) {
   const std::filesystem::path dir = import_test::FreshDir("neptune_bad");
   std::filesystem::copy(kDir, dir, std::filesystem::copy_options::recursive);
-  import_test::WriteFile(dir / "URIS.MON", "world<\n  <water_tank.wrl>\n  scale <2.0>\n  resolution <0.0l>\n>\n");
-  try {
-    (void)ImportNeptune({dir.string()}, {});
-    FAIL() << "a bad number was accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("URIS.MON:4: resolution: '0.0l' is not a number"));
-  }
-  import_test::WriteFile(dir / "URIS.MON", "world<\n  <water_tank.wrl>\n  colour <2.0>\n>\n");
-  try {
-    (void)ImportNeptune({dir.string()}, {});
-    FAIL() << "an unknown key was accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("URIS.MON:3: unknown key 'colour' in world"));
-  }
-  import_test::WriteFile(dir / "water_tank.wrl", "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {\n coord Coordinate { point [ 0 0 0, 1 0 0 ] \n");
+  const auto error_of = [&dir](const std::string& file, const std::string& text) -> std::string {
+    import_test::WriteFile(dir / file, text);
+    try {
+      (void)ImportNeptune({dir.string()}, {});
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_THAT(error_of("URIS.MON", "world<\n  <water_tank.wrl>\n  scale <2.0>\n  resolution <0.0l>\n>\n"),
+              HasSubstr("URIS.MON:4: resolution: '0.0l' is not a number"));
+  EXPECT_THAT(error_of("URIS.MON", "world<\n  <water_tank.wrl>\n  colour <2.0>\n>\n"),
+              HasSubstr("URIS.MON:3: unknown key 'colour' in world"));
+  EXPECT_THAT(error_of("URIS.MON", "world<\n  <water_tank.wrl>\n  resolution <0.1\n>\n"),
+              HasSubstr("URIS.MON:3: missing '>'"));
   import_test::WriteFile(dir / "URIS.MON", "world<\n  <water_tank.wrl>\n  resolution <0.1>\n>\n");
-  try {
-    (void)ImportNeptune({dir.string()}, {});
-    FAIL() << "a broken VRML file was accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("water_tank.wrl"));
-    EXPECT_THAT(e.what(), HasSubstr("not a readable VRML97"));
-  }
+  const std::string vrml = error_of(
+      "water_tank.wrl", "#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {\n coord Coordinate { point [ 0 0 0, 1 0 0 ] \n");
+  EXPECT_THAT(vrml, HasSubstr("water_tank.wrl"));
+  EXPECT_THAT(vrml, HasSubstr("not a readable VRML97"));
+}
+
+// Two robots in one project fly as vehicles[] of one scenario.
+TEST(NeptuneImportTest, TwoRobotsBecomeVehiclesOfOneScenario) {
+  const std::filesystem::path dir = import_test::FreshDir("neptune_two");
+  std::filesystem::copy(kDir, dir, std::filesystem::copy_options::recursive);
+  std::string second = import_test::ReadText(dir / "URIS.UUV");
+  second.replace(second.find("position <0.0 0.0 0.0"), 21, "position <1.0 -0.5 2.0");
+  import_test::WriteFile(dir / "URIS2.UUV", second);
+  const ImportResult r = ImportNeptune({dir.string()}, {});
+  ASSERT_EQ(r.scenario.vehicles_size(), 2);
+  EXPECT_EQ(r.scenario.vehicles(1).name(), "URIS2");
+  EXPECT_EQ(r.scenario.vehicles(1).vehicle_file(), "vehicles/URIS2.json");
+  // (1, -0.5, 2) in the y-up world: N 1, E 2, D 0.5.
+  EXPECT_EQ(ToEigen(r.scenario.vehicles(1).initial_pose_ned()).translation(), Eigen::Vector3d(1, 2, 0.5));
+  const std::filesystem::path out = dir / "out";
+  WriteImport(r, out.string());
+  const RunSetup setup = LoadScenarioRun((out / "scenario.json").string());
+  ASSERT_EQ(setup.vehicles.size(), 2u);
+  EXPECT_EQ(setup.vehicles[1].out_subdir, "vehicles/URIS2");
+}
+
+// An object in another mesh format goes through Assimp, with the same frames.
+TEST(NeptuneImportTest, ObjectInAnotherMeshFormat) {
+  const std::filesystem::path dir = import_test::FreshDir("neptune_ms3d");
+  std::filesystem::copy(kDir, dir, std::filesystem::copy_options::recursive);
+  import_test::WriteFile(dir / "rock.ms3d", import_test::Ms3dBox(1.0f, 0.5f, 2.0f));
+  import_test::WriteFile(dir / "URIS.MON",
+                         "world<\n  <water_tank.wrl>\n  scale <2.0>\n  resolution <0.05>\n>\n"
+                         "object<\n  <rock.ms3d>\n  position <1.0 -2.0 0.5 0.0 0.0 90.0>\n>\n");
+  const ImportResult r = ImportNeptune({dir.string()}, {});
+  ASSERT_EQ(r.scene.objects_size(), 1);
+  const TriangleMesh mesh = ParseObjectMesh(r.scene.objects(0).mesh().content(), "rock.obj");
+  EXPECT_EQ(mesh.triangles.size(), 12u);
+  // Half-extents (1, 0.5, 2) along the file's x, y (up), z -> north 1, east 2, down 0.5.
+  EXPECT_TRUE(Bounds(mesh).max().isApprox(Eigen::Vector3d(1, 2, 0.5)));
+  const RigidTransform X_WO = ToEigen(r.scene.objects(0).pose_ned());
+  EXPECT_TRUE(X_WO.translation().isApprox(Eigen::Vector3d(1, 0.5, 2)));
+  EXPECT_TRUE((X_WO.linear() * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+  EXPECT_TRUE(r.report.Mentions("object.scale"));  // not given: 1
 }
 
 }  // namespace

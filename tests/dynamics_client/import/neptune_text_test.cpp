@@ -45,7 +45,10 @@ TEST(NeptuneTextTest, ValuesNamedBlocksAndAnonymousValues) {
 TEST(NeptuneTextTest, MatrixWithItsFirstRowClosedEarlyAndSeveralEntriesOnALine) {
   std::string text = "Mf <1 0 0 0 0 0>\n";
   for (int r = 1; r < 6; ++r) {
-    for (int c = 0; c < 6; ++c) text += (c ? " " : "") + std::string(r == c ? "2" : "0");
+    for (int c = 0; c < 6; ++c) {
+      if (c > 0) text += ' ';
+      text += r == c ? '2' : '0';
+    }
     text += r == 5 ? ">\n" : "\n";
   }
   text += "motor <m><\nCTf <0.1> CTb <0.2>\n>\n";

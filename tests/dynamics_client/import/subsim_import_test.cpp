@@ -317,8 +317,9 @@ TEST(SubSimImportTest, MalformedFilesNameFileAndLine) {
   EXPECT_THAT(ErrorAfter("terrain.xml", "width=\"25\"", "width=\"2S\""),
               HasSubstr("terrain.xml:16: <Dimensions width>: '2S' is not a number"));
   // Unknown tags and attributes.
-  EXPECT_THAT(ErrorAfter("mako/mako.xml", "<Velocimeter name=\"vel0\">", "<Sonar name=\"vel0\">"),
-              HasSubstr("unknown element <Sonar> in <Sensors>"));
+  EXPECT_THAT(ErrorAfter("mako/mako.xml", "<Velocimeter name=\"vel0\">",
+                         "<Sonar name=\"s0\"/><Velocimeter name=\"vel0\">"),
+              HasSubstr("mako.xml:25: unknown element <Sonar> in <Sensors>"));
   EXPECT_THAT(ErrorAfter("sim.sub", "<Visualize psd=\"dynamic\"/>", "<Visualise psd=\"dynamic\"/>"),
               HasSubstr("sim.sub:17: unknown element <Visualise>"));
   EXPECT_THAT(ErrorAfter("terrain.xml", "<Fog density", "<Fog colour=\"1\" density"),

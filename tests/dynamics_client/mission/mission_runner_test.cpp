@@ -113,7 +113,7 @@ TEST(MissionRunnerTest, UnreachableServerFailsClearly) {
     RunMission(SurgeOverFlatSeabed(), *connection, out);
     FAIL() << "expected an error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("LoadScene on render server(s) 127.0.0.1:1 failed"),
+    EXPECT_NE(std::string(e.what()).find("no render server of render server(s) 127.0.0.1:1 is reachable"),
               std::string::npos)
         << e.what();
   }

@@ -8,6 +8,8 @@
 #include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/sensors/default_specs.h"
 #include "proto/proto_conversions.h"
+#include "render_server/scene/scene_builder.h"
+#include "render_server/scene/scene_bundle.h"
 #include "render_server/service/render_server_runner.h"
 
 namespace bathyray {
@@ -143,6 +145,102 @@ TEST(FrameStreamTest, SurvivesALostServerAndUsesItAgainWhenItReturns) {
     rendered_again = result.status_code() == 0;
   }
   EXPECT_TRUE(rendered_again);
+  EXPECT_GE(stream.reconnects(), 1u);
+}
+
+// The scene travels by hash: fresh servers lack it, the lanes upload it on their own
+// streams, and every frame renders.
+TEST(FrameStreamTest, LanesUploadTheSceneToServersThatLackIt) {
+  RenderServerOptions server_options;
+  server_options.listen_address = "127.0.0.1:0";
+  RenderServer a(server_options);
+  RenderServer b(server_options);
+  auto connection = RenderConnection::Open("127.0.0.1:" + std::to_string(a.port()) +
+                                           ",127.0.0.1:" + std::to_string(b.port()));
+  auto bundle = std::make_shared<SceneBundle>();
+  const v1::SceneDescription scene = LoadSceneFile(kSource + "/terrains/flat_30m.asc");
+  bundle->scene_id = ComputeSceneId(scene);
+  bundle->chunks = ChunkSceneBundle(scene, bundle->scene_id);
+  FrameStreamOptions options;
+  options.scene = bundle;
+  options.stream_lifetime = std::chrono::milliseconds(100);
+  FrameStream stream(*connection, options);
+  EXPECT_EQ(stream.lanes(), 4u);
+  // Heavy enough frames that the run outlasts several stream lifetimes: the first
+  // streams all land on whichever server connected first, later ones on both.
+  constexpr uint64_t kFrames = 300;
+  v1::RenderResult result;
+  for (uint64_t i = 0; i < kFrames; ++i) {
+    v1::RenderRequest frame = EchoFrame(i, bundle->scene_id);
+    frame.mutable_echo_sounder()->mutable_spec()->set_ray_count(50000);
+    stream.Send(std::move(frame));
+  }
+  for (uint64_t i = 0; i < kFrames; ++i) {
+    stream.Take(i, &result, nullptr);
+    ASSERT_EQ(result.sequence(), i);
+    ASSERT_EQ(result.status_code(), 0) << result.status_message();
+    EXPECT_NEAR(result.echo_sounder().range_m(), 25.0, 0.1);
+  }
+  EXPECT_GE(stream.uploads(), 1u);
+  // Both servers hold the scene now: each lane that met a server without it uploaded.
+  for (RenderServer* server : {&a, &b}) {
+    auto stub = v1::RenderService::NewStub(server->InProcessChannel());
+    grpc::ClientContext context;
+    v1::DescribeSceneRequest describe;
+    describe.set_scene_id(bundle->scene_id);
+    v1::SceneInfo info;
+    EXPECT_TRUE(stub->DescribeScene(&context, describe, &info).ok()) << "port " << server->port();
+  }
+}
+
+// A server lost mid-run: the frames in flight on it are sent again on the other
+// server, and every frame comes back exactly once, rendered, in sequence order.
+TEST(FrameStreamTest, FramesInFlightOnALostServerAreSentAgainElsewhere) {
+  RenderServerOptions server_options;
+  server_options.listen_address = "127.0.0.1:0";
+  server_options.threads = 1;
+  server_options.drain_timeout = std::chrono::milliseconds(0);  // like a crash: cancel all
+  auto a = std::make_unique<RenderServer>(server_options);
+  RenderServer b(server_options);
+  auto connection = RenderConnection::Open("127.0.0.1:" + std::to_string(a->port()) +
+                                           ",127.0.0.1:" + std::to_string(b.port()));
+  auto bundle = std::make_shared<SceneBundle>();
+  const v1::SceneDescription scene = LoadSceneFile(kSource + "/terrains/flat_30m.asc");
+  bundle->scene_id = ComputeSceneId(scene);
+  bundle->chunks = ChunkSceneBundle(scene, bundle->scene_id);
+  FrameStreamOptions options;
+  options.scene = bundle;
+  options.window = 32;
+  options.reconnect_backoff = std::chrono::milliseconds(20);
+  options.stream_lifetime = std::chrono::milliseconds(100);
+  FrameStream stream(*connection, options);
+  constexpr uint64_t kFrames = 400;
+  v1::RenderResult result;
+  uint64_t taken = 0;
+  for (uint64_t i = 0; i < kFrames; ++i) {
+    v1::RenderRequest frame = EchoFrame(i, bundle->scene_id);
+    // Heavier frames, so some are always in flight.
+    frame.mutable_echo_sounder()->mutable_spec()->set_ray_count(20000);
+    stream.Send(std::move(frame));
+    if (i == kFrames / 2) {
+      a->Shutdown();  // cancels its streams at once
+      a.reset();
+    }
+    while (taken < i && stream.Arrived(taken)) {
+      stream.Take(taken, &result, nullptr);
+      ASSERT_EQ(result.sequence(), taken);
+      ASSERT_EQ(result.status_code(), 0) << taken << ": " << result.status_message();
+      ++taken;
+    }
+  }
+  for (; taken < kFrames; ++taken) {
+    stream.Take(taken, &result, nullptr);
+    ASSERT_EQ(result.sequence(), taken);
+    ASSERT_EQ(result.status_code(), 0) << taken << ": " << result.status_message();
+    EXPECT_NEAR(result.echo_sounder().range_m(), 25.0, 0.1);
+  }
+  EXPECT_FALSE(stream.Arrived(kFrames));
+  EXPECT_EQ(stream.outstanding(), 0u);
   EXPECT_GE(stream.reconnects(), 1u);
 }
 
