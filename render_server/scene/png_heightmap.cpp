@@ -168,6 +168,27 @@ void CheckPngHeader(std::string_view png_bytes, std::string_view file_name) {
                                     " pixels; a heightmap must have 1 to " + std::to_string(kMaxGridCells) +
                                     " pixels");
   }
+  // Every chunk (length, type, data, CRC) must fit in the file: libpng sizes its buffer from
+  // a chunk's declared length before reading it, so a 94-byte file declaring a 2 GB zTXt
+  // chunk made it allocate and clear 2 GB (found by fuzzing).
+  std::size_t offset = kSignature.size();
+  while (offset < png_bytes.size()) {
+    const std::size_t left = png_bytes.size() - offset;
+    if (left < 12) {
+      throw SceneError(file_name, "PNG does not decode: the chunk at byte " + std::to_string(offset) +
+                                      " is cut off (truncated?)");
+    }
+    const uint32_t length = ReadBigEndian32(png_bytes, offset);
+    if (length > left - 12) {
+      throw SceneError(file_name, "PNG does not decode: the " + Quoted(png_bytes.substr(offset + 4, 4)) +
+                                      " chunk at byte " + std::to_string(offset) + " declares " +
+                                      std::to_string(length) + " bytes but only " + std::to_string(left - 12) +
+                                      " follow (truncated?)");
+    }
+    const std::string_view type = png_bytes.substr(offset + 4, 4);
+    offset += 12 + length;
+    if (type == "IEND") break;
+  }
 }
 
 template <typename Count>

@@ -27,7 +27,8 @@ std::string SidecarFileName(std::string_view png_file_name);
 
 // png_bytes: the whole PNG file; sidecar_yaml: the whole sidecar. file_name (the PNG's
 // name) and SidecarFileName(file_name) are only used in error messages.
-// Throws SceneError for: bytes that are not a PNG or do not decode; a colour, grey+alpha
+// Throws SceneError for: bytes that are not a PNG or do not decode (also a chunk whose
+// declared length runs past the end of the file, refused before decoding); a colour, grey+alpha
 // or palette image, or a bit depth below 8; an image over kMaxGridCells pixels; sidecar
 // YAML that does not parse (with yaml-cpp's line); a missing, duplicate, unknown or
 // invalid sidecar key (naming the key, the sidecar file and the line); a nodata_value

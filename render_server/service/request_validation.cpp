@@ -73,6 +73,12 @@ grpc::Status ValidateEchoSounderSpec(const v1::EchoSounderSpec& spec, const Serv
     return Invalid(Describe(Join(field, "range_resolution_m"), "must be > 0", resolution));
   }
   const double bins = RangeBinCount(max_range, resolution);
+  if (!(bins >= 1.0)) {  // e.g. max_range_m 1e-300: zero bins leave the echo envelope empty
+    std::ostringstream os;
+    os << Join(field, "range_resolution_m") << " " << resolution << " gives no range bin for max_range_m "
+       << max_range;
+    return Invalid(os.str());
+  }
   if (bins > limits.max_range_bins) {
     std::ostringstream os;
     os << Join(field, "range_resolution_m") << " " << resolution << " gives " << bins
@@ -210,6 +216,12 @@ grpc::Status ValidateMultibeamRequest(const v1::MultibeamRequest& request,
     return Invalid(Describe(Join(f, "range_resolution_m"), "must be > 0", resolution));
   }
   const double bins = RangeBinCount(spec.max_range_m(), resolution);
+  if (!(bins >= 1.0)) {
+    std::ostringstream os;
+    os << Join(f, "range_resolution_m") << " " << resolution << " gives no range bin for max_range_m "
+       << spec.max_range_m();
+    return Invalid(os.str());
+  }
   if (bins > limits.max_range_bins) {
     std::ostringstream os;
     os << Join(f, "range_resolution_m") << " " << resolution << " gives " << bins
