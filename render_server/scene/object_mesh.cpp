@@ -7,6 +7,7 @@
 // reaches CGAL.
 #include "render_server/scene/object_mesh.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -203,6 +204,20 @@ SoupSize ScanOff(std::string_view content, std::string_view file_name) {
     }
     *first = values;
   };
+  // CGAL casts the colour to unsigned char, as integers when all three are whole numbers,
+  // else as value * 255: anything outside [0, 255] (or [0, 1]) is undefined behaviour there.
+  const auto check_colour_range = [&](std::size_t first_value) {
+    if (!has_colours || tokens.size() < first_value + 3) return;
+    std::array<double, 3> rgb{};
+    for (std::size_t i = 0; i < 3; ++i) rgb[i] = ParseDouble(tokens[first_value + i]).value_or(-1.0);
+    const bool whole = std::all_of(rgb.begin(), rgb.end(), [](double v) { return std::floor(v) == v; });
+    const double high = whole ? 255.0 : 1.0;
+    if (!std::all_of(rgb.begin(), rgb.end(), [high](double v) { return v >= 0.0 && v <= high; })) {
+      throw SceneError(file_name, lines.line_number(),
+                       "colour " + Quoted(tokens[first_value]) + " " + Quoted(tokens[first_value + 1]) + " " +
+                           Quoted(tokens[first_value + 2]) + " is out of range: integers 0 to 255 or fractions 0 to 1");
+    }
+  };
   for (int64_t v = 0; v < vertex_count; ++v) {
     if (!next_tokens()) {
       throw SceneError(file_name, lines.line_number(),
@@ -221,6 +236,7 @@ SoupSize ScanOff(std::string_view content, std::string_view file_name) {
       }
     }
     check_colours(tokens.size() - values_per_vertex, /*optional=*/false, &vertex_colour_values);
+    check_colour_range(values_per_vertex);
   }
   for (int64_t f = 0; f < face_count; ++f) {
     if (!next_tokens()) {
@@ -248,6 +264,7 @@ SoupSize ScanOff(std::string_view content, std::string_view file_name) {
       }
     }
     check_colours(tokens.size() - 1 - static_cast<std::size_t>(*size), /*optional=*/true, &face_colour_values);
+    check_colour_range(1 + static_cast<std::size_t>(*size));
   }
   return {vertex_count, face_count};
 }

@@ -22,8 +22,8 @@ namespace bathyray {
 // Throws SceneError for: an unsupported extension (the message lists .obj, .ply, .off); an
 // empty file or one without faces; for OBJ and OFF, with the line: a non-numeric or
 // non-finite coordinate, a face with fewer than 3 vertices or an index out of range, an
-// unknown OBJ statement, a bad OFF header, a file with fewer vertices or faces than its
-// OFF header declares; for PLY: a bad header (with its line), a truncated or malformed
+// unknown OBJ statement, a bad OFF header, an OFF colour outside 0..255 (or 0..1), a file
+// with fewer vertices or faces than its OFF header declares; for PLY: a bad header (with its line), a truncated or malformed
 // body (with the line for ASCII PLY); and any file CGAL's reader refuses.
 TriangleMesh ParseObjectMesh(std::string_view content, std::string_view file_name);
 

@@ -226,6 +226,73 @@ TEST(FuzzRegressionTest, ScenarioYamlComplexKeyAndLongScalar) {
   EXPECT_DOUBLE_EQ(scenario.duration_s(), 1e255);
 }
 
+// fuzz_render_request: an echo-sounder max_range_m of 3.6e-306 m with 0.098 m bins passed
+// validation and gave zero range bins; RenderEchoSounder then dereferenced
+// max_element of the empty envelope (a null pointer on a fresh worker thread).
+TEST(FuzzRegressionTest, ZeroRangeBinsAreInvalid) {
+  v1::RenderRequest request;
+  ASSERT_TRUE(request.ParseFromString(Regression("fuzz_render_request", "echo_max_range_4e-306_no_bins.bin")));
+  ASSERT_TRUE(request.has_echo_sounder());
+  const grpc::Status echo = ValidateEchoSounderRequest(request.echo_sounder(), ServiceLimits{}, "echo_sounder");
+  EXPECT_EQ(echo.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(echo.error_message(),
+            "echo_sounder.spec.range_resolution_m 0.0976568 gives no range bin for max_range_m 3.64556e-306");
+
+  v1::MultibeamRequest multibeam;
+  *multibeam.mutable_context() = request.echo_sounder().context();
+  v1::MultibeamSpec& spec = *multibeam.mutable_spec();
+  *spec.mutable_mount_body() = request.echo_sounder().spec().mount_body();
+  spec.set_beam_count(8);
+  spec.set_swath_angle_rad(1.0);
+  spec.set_max_range_m(1e-12);
+  spec.set_range_resolution_m(0.05);
+  spec.mutable_along_track()->set_beamwidth_rad(0.02);
+  spec.mutable_across_track()->set_beamwidth_rad(0.02);
+  spec.mutable_signal()->set_frequency_hz(300000);
+  spec.mutable_signal()->set_source_level_db(210);
+  const grpc::Status none = ValidateMultibeamRequest(multibeam, ServiceLimits{}, "multibeam");
+  EXPECT_EQ(none.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_THAT(none.error_message(), StartsWith("multibeam.spec.range_resolution_m 0.05 gives no range bin"));
+  // One bin, even when the resolution exceeds the range, is fine.
+  spec.set_max_range_m(0.01);
+  EXPECT_TRUE(ValidateMultibeamRequest(multibeam, ServiceLimits{}, "multibeam").ok());
+}
+
+// fuzz_png_heightmap: a 94-byte PNG whose zTXt chunk declares 2 067 139 070 bytes made
+// libpng allocate and clear about 2 GB inside cv::imdecode. The chunk walk refuses it first.
+TEST(FuzzRegressionTest, PngChunkLongerThanTheFileIsRefusedBeforeDecoding) {
+  const std::string sidecar = "cell_size_m: 2\nelevation_scale_m: -0.01\n";
+  const std::string png = Regression("fuzz_png_heightmap", "ztxt_chunk_declares_2gb.png");
+  ASSERT_EQ(png.size(), 94u);
+  EXPECT_EQ(SceneErrorOf([&] { LoadTerrainMesh("h.png", png, sidecar, {}); }),
+            "h.png: PNG does not decode: the 'zTXt' chunk at byte 74 declares 2067139070 bytes but only 8 follow "
+            "(truncated?)");
+  // The same chunk header put before the IEND of a good image; without it the image loads.
+  const std::string good = Png16(1, 6);
+  ASSERT_EQ(good.substr(good.size() - 8, 4), "IEND");
+  EXPECT_EQ(LoadTerrainMesh("h.png", good, sidecar, {}).vertices_m.size(), 6u);
+  const std::string bad = good.substr(0, good.size() - 12) + png.substr(74) + good.substr(good.size() - 12);
+  EXPECT_THAT(SceneErrorOf([&] { LoadTerrainMesh("h.png", bad, sidecar, {}); }),
+              HasSubstr("'zTXt' chunk at byte " + std::to_string(good.size() - 12) + " declares 2067139070 bytes"));
+}
+
+// fuzz_off: CGAL casts OFF colours to unsigned char (whole numbers as they are, fractions
+// times 255); a vertex colour of 2429496729555 was undefined behaviour there.
+TEST(FuzzRegressionTest, OffColourOutOfRangeIsASceneError) {
+  const std::string content = Regression("fuzz_off", "coff_colour_2e12.off");
+  EXPECT_EQ(SceneErrorOf([&] { ParseObjectMesh(content, "c.off"); }),
+            "c.off: line 3: colour '2429496729555' '0' '0' is out of range: integers 0 to 255 or fractions 0 to 1");
+  const std::string head = "COFF\n3 1 0\n0 0 0 0.5 0.5 1\n1 0 0 0 0 0\n0 1 0 255 255 255\n3 0 1 2";
+  EXPECT_EQ(ParseObjectMesh(head + "\n", "c.off").triangles.size(), 1u);
+  EXPECT_EQ(ParseObjectMesh(head + " 0.25 1 0\n", "c.off").triangles.size(), 1u);
+  EXPECT_THAT(SceneErrorOf([&] { ParseObjectMesh(head + " 0.5 1 255\n", "c.off"); }),
+              StartsWith("c.off: line 6: colour '0.5' '1' '255' is out of range"));
+  EXPECT_THAT(SceneErrorOf([&] { ParseObjectMesh(head + " 0 0 nan\n", "c.off"); }), HasSubstr("out of range"));
+  EXPECT_THAT(SceneErrorOf([&] { ParseObjectMesh("COFF\n3 1 0\n0 0 0 -1 0 0\n1 0 0 0 0 0\n0 1 0 0 0 0\n3 0 1 2\n",
+                                                 "c.off"); }),
+              StartsWith("c.off: line 3: colour '-1' '0' '0' is out of range"));
+}
+
 // What Embree would assert on is a miss, in Intersect and lane by lane in IntersectFan.
 TEST(FuzzRegressionTest, RaysEmbreeCannotTraceMiss) {
   const auto scene = BuildScene(testing::FlatScene(30.0));
