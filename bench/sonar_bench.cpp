@@ -32,33 +32,11 @@ const Scene& BenchScene() {
 
 RigidTransform Pose() { return bench::SuitePose(BenchCells()); }
 
-v1::SonarSignalSpec Signal() { return bench::SuiteSignal(); }
-
-SideScanParams SideScanCase() {
-  v1::SideScanSpec spec;
-  spec.mutable_port()->set_depression_angle_rad(0.26);
-  spec.mutable_starboard()->set_depression_angle_rad(0.26);
-  spec.set_max_range_m(75.0);
-  spec.set_samples_per_channel(2048);
-  spec.mutable_along_track()->set_beamwidth_rad(0.0175);
-  spec.mutable_across_track()->set_beamwidth_rad(0.87);
-  spec.set_rays_per_sample(4);
-  *spec.mutable_signal() = Signal();
-  return MakeSideScanParams(spec);
-}
+// The suite's side-scan case and its 512-beam x 114-ray multibeam (bench_suite.h).
+SideScanParams SideScanCase() { return bench::SideScanCase(bench::kWorkloads[1]); }
 
 MultibeamParams MultibeamCase() {
-  v1::MultibeamSpec spec;
-  *spec.mutable_mount_body() = MakePoseProto(Eigen::Vector3d::Zero(), {0.0, -M_PI / 2, 0.0});
-  spec.set_beam_count(512);
-  spec.set_swath_angle_rad(2.0);
-  spec.mutable_along_track()->set_beamwidth_rad(0.0175);
-  spec.mutable_across_track()->set_beamwidth_rad(0.0175);
-  spec.set_rays_per_beam(114);
-  spec.set_max_range_m(60.0);
-  spec.set_range_resolution_m(0.05);
-  *spec.mutable_signal() = Signal();
-  return MakeMultibeamParams(spec);
+  return bench::MultibeamCase({"mbes_512x114_60m", bench::Workload::kMultibeam, 512, 114});
 }
 
 void BM_SideScanPing(benchmark::State& state) {
