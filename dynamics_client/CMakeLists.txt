@@ -10,6 +10,7 @@ file(GLOB_RECURSE BATHYRAY_CLIENT_SRCS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/transport/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/import/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dataset/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cmd/*.cpp)
 list(FILTER BATHYRAY_CLIENT_SRCS EXCLUDE REGEX ".*/cmd/dynamics_client_main\\.cpp$")
 
