@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dynamics_client/cmd/dataset_command.h"
 #include "dynamics_client/cmd/import_command.h"
 #include "dynamics_client/cmd/render_command.h"
 #include "dynamics_client/mission/mission_runner.h"
@@ -138,6 +139,7 @@ int DynamicsClientMain(int argc, char** argv) {
   add_farm_options(render);
 
   ImportCommand import_command(app);
+  DatasetCommand dataset_command(app);
 
   try {
     app.parse(argc, argv);
@@ -147,6 +149,7 @@ int DynamicsClientMain(int argc, char** argv) {
 
   try {
     if (import_command.parsed()) return import_command.Run();
+    if (dataset_command.parsed()) return dataset_command.Run();
     if (*run) {
       RunSetup setup;
       if (!scenario_path.empty()) {

@@ -51,6 +51,7 @@ struct RenderedTrack {
   struct Pending {
     uint64_t sequence;
     double t_s;
+    v1::Pose X_WB;  // the vehicle pose the frame was requested from
   };
   std::deque<Pending> pending;
   std::unique_ptr<SensorLog> log;
@@ -94,7 +95,8 @@ constexpr double kPi = 3.14159265358979323846;
 class VehicleRunner {
  public:
   VehicleRunner(const VehicleSetup& setup, size_t index, const v1::Scenario& scenario,
-                const EnvironmentModel& environment, const std::string& out_dir)
+                const EnvironmentModel& environment, const std::string& out_dir,
+                const RunOptions& options)
       : setup_(setup),
         index_(index),
         environment_(environment),
@@ -151,7 +153,9 @@ class VehicleRunner {
       track.deadline_s = scenario.pacing().frame_deadline_s() > 0.0
                              ? scenario.pacing().frame_deadline_s()
                              : 1.0 / config.rate_hz();
-      track.log = MakeSensorLog(config, base);
+      track.log = options.make_sensor_log ? options.make_sensor_log(config, base)
+                                          : MakeSensorLog(config, base);
+      track.next_time_s = setup.sensors_start_s;
       sensor_slot_.push_back({false, rendered_.size()});
       rendered_.push_back(std::move(track));
     }
@@ -165,6 +169,7 @@ class VehicleRunner {
     VehicleState state;
     state.p_WB_W_m = ToEigen(setup.initial_pose_ned.position_m());
     state.q_WB = ToEigen(setup.initial_pose_ned.orientation());
+    for (int i = 0; i < 6; ++i) state.nu_B(i) = setup.initial_nu_B[static_cast<size_t>(i)];
     return state;
   }
 
@@ -227,7 +232,8 @@ class VehicleRunner {
     for (RenderedTrack& track : rendered_) {
       while (Due(track.next_time_s, t_s, duration_s)) {
         const uint64_t seq = (*sequence)++;
-        track.pending.push_back({seq, t_s});
+        track.pending.push_back({seq, t_s, {}});
+        ToProto(MakeTransform(state.p_WB_W_m, state.q_WB), &track.pending.back().X_WB);
         if (track.fault == v1::SENSOR_FAULT_STUCK && track.has_last_good) {
           v1::RenderResult stuck = track.last_good;
           stuck.set_sequence(seq);
@@ -253,7 +259,8 @@ class VehicleRunner {
           stream->Send(std::move(request));
         }
         ++track.next_frame;
-        track.next_time_s = static_cast<double>(track.next_frame) / track.config->rate_hz();
+        track.next_time_s = setup_.sensors_start_s +
+                            static_cast<double>(track.next_frame) / track.config->rate_hz();
       }
     }
     for (InternalTrack& track : internal_) {
@@ -328,7 +335,7 @@ class VehicleRunner {
           }
         }
         if (late) ++run->frames_late;
-        track.log->Add(result, late);
+        track.log->AddWithVehiclePose(result, late, front.X_WB);
         track.pending.pop_front();
       }
     }
@@ -586,6 +593,13 @@ uint64_t SensorSeed(uint64_t scenario_seed, size_t vehicle_index, size_t sensor_
 
 RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
                       const std::string& out_dir, size_t lanes) {
+  RunOptions options;
+  options.lanes = lanes;
+  return RunMission(setup, connection, out_dir, options);
+}
+
+RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
+                      const std::string& out_dir, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const v1::Scenario& scenario = setup.scenario;
   RunSummary summary;
@@ -607,7 +621,8 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
   std::vector<std::unique_ptr<VehicleRunner>> vehicles;
   for (size_t i = 0; i < setup.vehicles.size(); ++i) {
     vehicles.push_back(
-        std::make_unique<VehicleRunner>(setup.vehicles[i], i, scenario, environment, out_dir));
+        std::make_unique<VehicleRunner>(setup.vehicles[i], i, scenario, environment, out_dir,
+                                        options));
   }
   FaultSchedule faults(scenario.faults(), FaultTargets(setup));
   std::vector<FaultTransition> transitions;
@@ -626,7 +641,7 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
     }
   }
   stream_options.scene = scene;
-  stream_options.lanes = lanes;
+  stream_options.lanes = options.lanes;
   FrameStream stream(connection, stream_options);
   const bool wait_for_rays = !pacer.real_time();
 
@@ -636,6 +651,9 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
     // Rounded to the nanosecond so that logs read 29.99, not 29.990000000000002.
     const double t_s = std::round(static_cast<double>(step) * dt_s * 1e9) / 1e9;
     pacer.WaitUntil(t_s);
+    if (options.stop != nullptr && options.stop->load(std::memory_order_relaxed)) {
+      throw RunInterrupted();
+    }
     if (!faults.empty()) {
       faults.Step(t_s, &transitions);
       for (const FaultTransition& transition : transitions) {

@@ -16,6 +16,10 @@
 // seed write identical files.
 #pragma once
 
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -85,12 +89,32 @@ void WriteSummaryJson(const RunSummary& summary, const std::string& path);
 // "summary": <as summary.json>}.
 void WriteRunJson(const RunSetup& setup, const RunSummary& summary, const std::string& path);
 
+// How a run is flown beyond its setup.
+struct RunOptions {
+  // Render streams kept open (0: two per server).
+  size_t lanes = 0;
+  // Makes each rendered sensor's log; empty: MakeSensorLog (output/sensor_log.h).
+  std::function<std::unique_ptr<SensorLog>(const v1::SensorConfig& config,
+                                           const std::string& base_path)>
+      make_sensor_log;
+  // Checked every step; once true the run stops and RunMission throws RunInterrupted.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+// RunMission stopped by RunOptions::stop; its outputs are incomplete.
+class RunInterrupted : public std::runtime_error {
+ public:
+  RunInterrupted() : std::runtime_error("run interrupted") {}
+};
+
 // Throws std::runtime_error when the scene cannot be loaded or outputs not written;
 // frames that fail (bad request, lost server, scheduled outage) are logged with
 // their status and counted, and the run goes on.
 // lanes: render streams kept open (0: two per server).
 RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
                       const std::string& out_dir, size_t lanes = 0);
+RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
+                      const std::string& out_dir, const RunOptions& options);
 
 // The leading columns of every trajectory.csv; actuator state columns follow.
 inline constexpr const char* kTrajectoryCsvHeader =

@@ -3,6 +3,7 @@
 // sensors), and its scene (file contents included).
 #pragma once
 
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -29,6 +30,12 @@ struct VehicleSetup {
   std::vector<v1::SensorConfig> sensors;
   // Closed-loop guidance, when the scenario gives one.
   std::optional<v1::MissionSpec> mission;
+  // Body velocity nu_B = [u v w p q r] at t = 0 (scenario files start at rest; the
+  // dataset tool starts its vehicles at survey speed).
+  std::array<double, 6> initial_nu_B{};
+  // Rendered sensors request their first frame at this time (frames at
+  // sensors_start_s + k / rate_hz); 0 for scenario files.
+  double sensors_start_s = 0.0;
 };
 
 struct RunSetup {

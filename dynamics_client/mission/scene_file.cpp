@@ -33,6 +33,10 @@ v1::SceneDescription LoadSceneFile(const std::string& path) {
     LoadMessageFile(path, &scene);
     const std::filesystem::path base = scene_path.parent_path();
     ReadInto(base, scene.mutable_terrain()->mutable_file(), "terrain.file", path);
+    if (scene.terrain().has_material_map()) {
+      ReadInto(base, scene.mutable_terrain()->mutable_material_map()->mutable_file(),
+               "terrain.material_map.file", path);
+    }
     for (int i = 0; i < scene.objects_size(); ++i) {
       ReadInto(base, scene.mutable_objects(i)->mutable_mesh(),
                "objects[" + std::to_string(i) + "].mesh", path);

@@ -52,6 +52,12 @@ class SensorLog {
   // One frame, in time order (failed frames carry their status and t_s in the
   // result's sensor message when known). late: arrived after its deadline.
   virtual void Add(const v1::RenderResult& frame, bool late) = 0;
+  // The same, with the vehicle pose X_WB the frame was requested from; logs that
+  // need it (the dataset tool's) override this, the rest ignore the pose.
+  virtual void AddWithVehiclePose(const v1::RenderResult& frame, bool late,
+                                  const v1::Pose& /*X_WB*/) {
+    Add(frame, late);
+  }
   // Closes the files and returns the summary. Throws std::runtime_error when a file
   // cannot be written.
   virtual SensorSummary Finish() = 0;
