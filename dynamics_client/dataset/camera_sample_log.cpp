@@ -90,7 +90,7 @@ class CameraSampleLog : public SensorLog {
       const WorldObject& object = *context_.FindObject(instance.object_id);
       outputs.camera_coco.AddAnnotation(
           image_id, object.category_id, instance,
-          MaskRle(mask_ids_, width, height, static_cast<uint16_t>(instance.object_id)),
+          MaskRle(mask_ids_, width, height, instance),
           ObjectAnnotationExtra(object, context_.sample_index));
       ++outputs.labels_per_class[object.class_name];
     }

@@ -102,7 +102,8 @@ class CocoFileWriter {
 };
 
 void WriteHead(CocoFileWriter& out, const nlohmann::json& info) {
-  if (!info.is_object()) throw std::invalid_argument("info: must be a JSON object, got " + info.dump());
+  if (!info.is_object())
+    throw std::invalid_argument("info: must be a JSON object, got " + info.dump());
   out.Value("info", OrderedJson(info));
   out.Value("licenses", OrderedJson::array());
 }
@@ -135,7 +136,8 @@ OrderedJson ReadFragment(const std::string& path) {
   if (!json.is_object() || json.size() != 2 || !json.contains("images") ||
       !json.contains("annotations") || !json["images"].is_array() ||
       !json["annotations"].is_array()) {
-    throw std::runtime_error(path + ": a COCO fragment is {\"images\": [...], \"annotations\": [...]}");
+    throw std::runtime_error(path +
+                             ": a COCO fragment is {\"images\": [...], \"annotations\": [...]}");
   }
   return json;
 }
@@ -160,7 +162,8 @@ void CocoDataset::AddCategory(uint32_t id, std::string name, std::string superca
 }
 
 void CocoDataset::SetInfo(nlohmann::json info) {
-  if (!info.is_object()) throw std::invalid_argument("info: must be a JSON object, got " + info.dump());
+  if (!info.is_object())
+    throw std::invalid_argument("info: must be a JSON object, got " + info.dump());
   info_ = std::move(info);
 }
 
@@ -190,8 +193,8 @@ uint64_t CocoDataset::AddAnnotation(uint64_t image_id, uint32_t category_id,
                                     std::span<const uint32_t> rle_counts,
                                     const nlohmann::json& extra) {
   const uint64_t id = annotations_.size() + 1;
-  const std::string field = "annotation " + std::to_string(id) + " (object " +
-                            std::to_string(instance.object_id) + ")";
+  const std::string field =
+      "annotation " + std::to_string(id) + " (object " + std::to_string(instance.object_id) + ")";
   if (image_id == 0 || image_id > sizes_.size()) {
     throw std::invalid_argument(field + ".image_id: no image " + std::to_string(image_id));
   }
@@ -271,8 +274,8 @@ void CocoDataset::WriteFragment(const std::string& path) const {
 }
 
 CocoCounts MergeCocoFragments(std::span<const std::string> fragment_paths,
-                              std::span<const CocoCategory> categories,
-                              const nlohmann::json& info, const std::string& out_path) {
+                              std::span<const CocoCategory> categories, const nlohmann::json& info,
+                              const std::string& out_path) {
   const std::unordered_set<uint32_t> known = CategoryIds(categories);
   CocoFileWriter out(out_path);
   WriteHead(out, info);

@@ -85,7 +85,7 @@ class CocoDataset {
 // Throws std::runtime_error naming the fragment path on unreadable or malformed input
 // (duplicate image id, annotation of an unknown image, category not in categories).
 CocoCounts MergeCocoFragments(std::span<const std::string> fragment_paths,
-                              std::span<const CocoCategory> categories,
-                              const nlohmann::json& info, const std::string& out_path);
+                              std::span<const CocoCategory> categories, const nlohmann::json& info,
+                              const std::string& out_path);
 
 }  // namespace bathyray

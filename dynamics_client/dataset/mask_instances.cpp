@@ -62,13 +62,13 @@ std::vector<uint32_t> MaskRle(std::span<const uint16_t> mask, uint32_t width, ui
 std::vector<uint32_t> MaskRle(std::span<const uint16_t> mask, uint32_t width, uint32_t height,
                               const MaskInstance& instance) {
   CheckMaskSize(mask, width, height);
-  if (instance.object_id > 65535 || instance.x_min > instance.x_max || instance.y_min > instance.y_max ||
-      instance.x_max >= width || instance.y_max >= height) {
-    throw std::invalid_argument("MaskRle: instance " + std::to_string(instance.object_id) + " box x " +
-                                std::to_string(instance.x_min) + ".." + std::to_string(instance.x_max) +
-                                ", y " + std::to_string(instance.y_min) + ".." +
-                                std::to_string(instance.y_max) + " not inside " + std::to_string(width) +
-                                " x " + std::to_string(height));
+  if (instance.object_id > 65535 || instance.x_min > instance.x_max ||
+      instance.y_min > instance.y_max || instance.x_max >= width || instance.y_max >= height) {
+    throw std::invalid_argument(
+        "MaskRle: instance " + std::to_string(instance.object_id) + " box x " +
+        std::to_string(instance.x_min) + ".." + std::to_string(instance.x_max) + ", y " +
+        std::to_string(instance.y_min) + ".." + std::to_string(instance.y_max) + " not inside " +
+        std::to_string(width) + " x " + std::to_string(height));
   }
   const uint16_t id = static_cast<uint16_t>(instance.object_id);
   std::vector<uint32_t> counts;
@@ -88,7 +88,8 @@ std::vector<uint32_t> MaskRle(std::span<const uint16_t> mask, uint32_t width, ui
   add(false, uint64_t{instance.x_min} * height);
   for (uint32_t x = instance.x_min; x <= instance.x_max; ++x) {
     add(false, instance.y_min);
-    for (uint32_t y = instance.y_min; y <= instance.y_max; ++y) add(mask[uint64_t{y} * width + x] == id, 1);
+    for (uint32_t y = instance.y_min; y <= instance.y_max; ++y)
+      add(mask[uint64_t{y} * width + x] == id, 1);
     add(false, height - 1 - instance.y_max);
   }
   add(false, uint64_t{width - 1 - instance.x_max} * height);

@@ -11,7 +11,8 @@
 namespace bathyray {
 namespace {
 
-static_assert(std::endian::native == std::endian::little, "npy '<f4' I/O assumes a little-endian host");
+static_assert(std::endian::native == std::endian::little,
+              "npy '<f4' I/O assumes a little-endian host");
 
 constexpr char kMagic[] = "\x93NUMPY";
 constexpr size_t kMagicLength = 6;
@@ -86,7 +87,8 @@ class HeaderParser {
   std::string QuotedString() {
     SkipSpace();
     const char quote = Peek();
-    if (quote != '\'' && quote != '"') Fail("expected a quoted string at offset " + std::to_string(pos_));
+    if (quote != '\'' && quote != '"')
+      Fail("expected a quoted string at offset " + std::to_string(pos_));
     const size_t end = text_.find(quote, pos_ + 1);
     if (end == std::string_view::npos) Fail("unterminated string");
     std::string value(text_.substr(pos_ + 1, end - pos_ - 1));
@@ -140,7 +142,8 @@ void WriteNpyFloat32(const std::string& path, const float* data, uint64_t rows, 
   const std::string header = NpyFloat32Header(rows, cols);
   out.write(header.data(), static_cast<std::streamsize>(header.size()));
   if (rows * cols > 0) {
-    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(rows * cols * sizeof(float)));
+    out.write(reinterpret_cast<const char*>(data),
+              static_cast<std::streamsize>(rows * cols * sizeof(float)));
   }
   out.close();
   if (!out) throw std::runtime_error(path + ": write failed");
@@ -150,10 +153,13 @@ NpyFloat32Array ReadNpyFloat32(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open npy file");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.size() < kMagicLength + 4 || bytes.compare(0, kMagicLength, kMagic, kMagicLength) != 0) {
+  if (bytes.size() < kMagicLength + 4 ||
+      bytes.compare(0, kMagicLength, kMagic, kMagicLength) != 0) {
     throw std::runtime_error(path + ": not an npy file (magic)");
   }
-  const auto byte = [&](size_t k) { return static_cast<uint64_t>(static_cast<unsigned char>(bytes[k])); };
+  const auto byte = [&](size_t k) {
+    return static_cast<uint64_t>(static_cast<unsigned char>(bytes[k]));
+  };
   const uint64_t major = byte(6);
   const uint64_t minor = byte(7);
   uint64_t header_length = 0;
@@ -168,18 +174,22 @@ NpyFloat32Array ReadNpyFloat32(const std::string& path) {
     throw std::runtime_error(path + ": npy version " + std::to_string(major) + "." +
                              std::to_string(minor) + " not supported (1.0 or 2.0)");
   }
-  if (bytes.size() < data_start + header_length) throw std::runtime_error(path + ": npy header truncated");
+  if (bytes.size() < data_start + header_length)
+    throw std::runtime_error(path + ": npy header truncated");
   const std::string_view text(bytes.data() + data_start, header_length);
-  if (text.empty() || text.back() != '\n') throw std::runtime_error(path + ": npy header does not end in '\\n'");
+  if (text.empty() || text.back() != '\n')
+    throw std::runtime_error(path + ": npy header does not end in '\\n'");
   NpyFloat32Array array = HeaderParser(text, path).Parse();
   data_start += header_length;
   const uint64_t count = array.rows * array.cols;
-  if (array.cols != 0 && count / array.cols != array.rows) throw std::runtime_error(path + ": npy shape overflows");
+  if (array.cols != 0 && count / array.cols != array.rows)
+    throw std::runtime_error(path + ": npy shape overflows");
   const uint64_t data_bytes = bytes.size() - data_start;
   if (count > data_bytes / sizeof(float) || data_bytes != count * sizeof(float)) {
-    throw std::runtime_error(path + ": npy data is " + std::to_string(data_bytes) + " bytes, shape (" +
-                             std::to_string(array.rows) + ", " + std::to_string(array.cols) +
-                             ") needs " + std::to_string(count * sizeof(float)));
+    throw std::runtime_error(path + ": npy data is " + std::to_string(data_bytes) +
+                             " bytes, shape (" + std::to_string(array.rows) + ", " +
+                             std::to_string(array.cols) + ") needs " +
+                             std::to_string(count * sizeof(float)));
   }
   array.data.resize(count);
   if (count > 0) std::memcpy(array.data.data(), bytes.data() + data_start, count * sizeof(float));

@@ -139,7 +139,9 @@ PlacementResult PlaceObjects(const v1::ObjectPlacement& placement, const LoadedC
       p_ne = centre_ne + object.along_track_m * along + object.cross_track_m * across;
       footprint = {p_ne + centre_rel_W.head<2>(), Eigen::Vector2d(std::cos(object.yaw_rad), std::sin(object.yaw_rad)),
                    0.5 * object.extent_m.x(), 0.5 * object.extent_m.y()};
-      placed = true;
+      // Only where there is seabed: the footprint inside the grid.
+      placed = p_ne.x() + low.x() >= seabed.x0_m && p_ne.x() + high.x() <= seabed.x_max_m() &&
+               p_ne.y() + low.y() >= seabed.y0_m && p_ne.y() + high.y() <= seabed.y_max_m();
       for (std::size_t other = 0; other < result.objects.size() && placed; ++other) {
         const Eigen::Vector3d& q = ToEigen(result.objects[other].pose_ned.position_m());
         if ((q.head<2>() - p_ne).norm() < min_spacing_m || Overlap(footprint, footprints[other])) placed = false;

@@ -7,7 +7,8 @@
 // burial fraction for buriable classes; then up to kPlacementAttempts positions: the
 // origin of O at along-track u uniform over the line's length and cross-track v uniform in
 // [-2, 2] m for the first round(on_track_fraction * count) objects, else in
-// [-corridor, corridor]. A position is kept when its origin is at least min_spacing_m
+// [-corridor, corridor]. A position is kept when the footprint (below) lies inside the
+// seabed grid, its origin is at least min_spacing_m
 // (horizontally) from every placed object's and its footprint rectangle (the scaled O
 // bounds turned by the yaw) overlaps no placed one's; an object without a kept position
 // after kPlacementAttempts is dropped (PlacementResult.dropped), so a crowded corridor

@@ -63,6 +63,16 @@ std::string SampleDir(const std::string& dataset_dir, uint32_t sample_index) {
 SampleReport RunSample(const DatasetSetup& setup, uint64_t dataset_seed, uint32_t sample_index,
                        RenderConnection& connection, const std::string& dataset_dir,
                        const std::atomic<bool>* stop) {
+  const uint64_t seed = DatasetSampleSeed(dataset_seed, sample_index);
+  const GeneratedWorld world =
+      GenerateWorld(setup.config, setup.catalogue, setup.config_dir, seed, SwathHalfWidthM(setup.config));
+  return RunSampleWorld(setup, world, seed, sample_index, connection, dataset_dir, stop);
+}
+
+SampleReport RunSampleWorld(const DatasetSetup& setup, const GeneratedWorld& world,
+                            uint64_t sample_seed, uint32_t sample_index,
+                            RenderConnection& connection, const std::string& dataset_dir,
+                            const std::atomic<bool>* stop) {
   const auto wall_start = std::chrono::steady_clock::now();
   const std::string dir = SampleDir(dataset_dir, sample_index);
   std::error_code ignored;
@@ -81,9 +91,7 @@ SampleReport RunSample(const DatasetSetup& setup, uint64_t dataset_seed, uint32_
 
   SampleReport report;
   report.index = sample_index;
-  report.seed = DatasetSampleSeed(dataset_seed, sample_index);
-  const GeneratedWorld world = GenerateWorld(setup.config, setup.catalogue, setup.config_dir,
-                                             report.seed, SwathHalfWidthM(setup.config));
+  report.seed = sample_seed;
   report.objects_placed = static_cast<uint32_t>(world.objects.size());
   WriteTextFile(DescribeWorldJson(world), dir + "/world.json");
   WriteSceneFiles(world.scene, dir + "/scene");

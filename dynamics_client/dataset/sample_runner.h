@@ -15,6 +15,7 @@
 #include <string>
 
 #include "dynamics_client/dataset/dataset_config.h"
+#include "dynamics_client/dataset/world_generator.h"
 #include "dynamics_client/transport/render_connection.h"
 
 namespace bathyray {
@@ -41,6 +42,13 @@ std::string SampleDir(const std::string& dataset_dir, uint32_t sample_index);
 SampleReport RunSample(const DatasetSetup& setup, uint64_t dataset_seed, uint32_t sample_index,
                        RenderConnection& connection, const std::string& dataset_dir,
                        const std::atomic<bool>* stop);
+
+// The same over a world already generated (tests build worlds by hand); seed is the
+// sample seed the world was drawn with.
+SampleReport RunSampleWorld(const DatasetSetup& setup, const GeneratedWorld& world,
+                            uint64_t sample_seed, uint32_t sample_index,
+                            RenderConnection& connection, const std::string& dataset_dir,
+                            const std::atomic<bool>* stop);
 
 // The report of a finished sample from its sample.json; nullopt when the sample is
 // absent or incomplete.

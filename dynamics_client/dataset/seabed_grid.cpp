@@ -47,7 +47,6 @@ double SeabedGrid::DepthAt(double north_m, double east_m) const {
   const double z_nw = Depth(i + 1, j);
   const double z_ne = Depth(i + 1, j + 1);
   // The server's triangles (NW, SW, NE) for u >= v and (NE, SW, SE) for v > u.
-  return (1-u)*(1-v)*z_sw + u*(1-v)*z_nw + (1-u)*v*z_se + u*v*z_ne;
   if (u >= v) return z_sw + u * (z_nw - z_sw) + v * (z_ne - z_nw);
   return z_sw + v * (z_se - z_sw) + u * (z_ne - z_se);
 }
@@ -71,26 +70,28 @@ double SeabedGrid::MaxDepthInRect(double x_lo_m, double x_hi_m, double y_lo_m, d
   for (int i = std::max(i_lo, 0); i <= std::min(i_hi, rows - 1); ++i) {
     for (int j = std::max(j_lo, 0); j <= std::min(j_hi, cols - 1); ++j) max_depth = std::max(max_depth, Depth(i, j));
   }
-  // Edges x = const: crossings with the grid lines y = y_j and the diagonals v = u.
-  for (double x : {x_lo, x_hi}) {
-    const double u_cells = (x - x0_m) / h;
-    const double u = u_cells - std::floor(u_cells);
-    for (int j = std::max(j_lo - 1, 0); j <= std::min(j_hi + 1, cols - 1); ++j) {
-      for (double y : {y0_m + j * h, y0_m + (j + u) * h}) {
-        if (y >= y_lo && y <= y_hi) consider(x, y);
+  // Each edge holds one coordinate fixed (f cells, fraction t within its cell) and runs
+  // along the other: it crosses the grid lines at whole cells and the SW-NE diagonals
+  // (U - V = integer in cell units) at t past them.
+  const auto edge = [&](double fixed_m, double fixed_origin_m, double lo_m, double hi_m, double free_origin_m,
+                        int free_nodes, bool fixed_is_north) {
+    const double f = (fixed_m - fixed_origin_m) / h;
+    const double t = f - std::floor(f);
+    const int k_lo = std::max(static_cast<int>(std::floor((lo_m - free_origin_m) / h)) - 1, 0);
+    const int k_hi = std::min(static_cast<int>(std::ceil((hi_m - free_origin_m) / h)) + 1, free_nodes - 1);
+    for (int k = k_lo; k <= k_hi; ++k) {
+      for (double free_m : {free_origin_m + k * h, free_origin_m + (k + t) * h}) {
+        if (free_m < lo_m || free_m > hi_m) continue;
+        if (fixed_is_north) {
+          consider(fixed_m, free_m);
+        } else {
+          consider(free_m, fixed_m);
+        }
       }
     }
-  }
-  // Edges y = const: crossings with x = x_i and the diagonals u = v.
-  for (double y : {y_lo, y_hi}) {
-    const double v_cells = (y - y0_m) / h;
-    const double v = v_cells - std::floor(v_cells);
-    for (int i = std::max(i_lo - 1, 0); i <= std::min(i_hi + 1, rows - 1); ++i) {
-      for (double x : {x0_m + i * h, x0_m + (i + v) * h}) {
-        if (x >= x_lo && x <= x_hi) consider(x, y);
-      }
-    }
-  }
+  };
+  for (double x : {x_lo, x_hi}) edge(x, x0_m, y_lo, y_hi, y0_m, cols, true);
+  for (double y : {y_lo, y_hi}) edge(y, y0_m, x_lo, x_hi, x0_m, rows, false);
   return max_depth;
 }
 

@@ -138,7 +138,7 @@ class SideScanSampleLog : public SensorLog {
       const WorldObject& object = *context_.FindObject(instance.object_id);
       outputs.side_scan_coco.AddAnnotation(
           image_id, object.category_id, instance,
-          MaskRle(waterfall_.ids(), width, height, static_cast<uint16_t>(instance.object_id)),
+          MaskRle(waterfall_.ids(), width, height, instance),
           ObjectAnnotationExtra(object, context_.sample_index));
       ++outputs.labels_per_class[object.class_name];
     }

@@ -12,10 +12,11 @@ namespace bathyray {
 namespace {
 
 void CheckScale(double min_db, double max_db, int bits) {
-  if (bits != 8 && bits != 16) throw std::invalid_argument("png bits: " + std::to_string(bits) + " (8 or 16)");
+  if (bits != 8 && bits != 16)
+    throw std::invalid_argument("png bits: " + std::to_string(bits) + " (8 or 16)");
   if (!std::isfinite(min_db) || !std::isfinite(max_db) || !(min_db < max_db)) {
-    throw std::invalid_argument("png dB range: min_db " + std::to_string(min_db) + " must be < max_db " +
-                                std::to_string(max_db) + ", both finite");
+    throw std::invalid_argument("png dB range: min_db " + std::to_string(min_db) +
+                                " must be < max_db " + std::to_string(max_db) + ", both finite");
   }
 }
 
@@ -62,7 +63,8 @@ void WriteGreyPng(const std::string& path, int rows, int cols, int bits, double 
 
 int CheckedInt(uint64_t value, const char* what) {
   if (value > static_cast<uint64_t>(INT32_MAX)) {
-    throw std::invalid_argument(std::string(what) + ": " + std::to_string(value) + " too large for an image");
+    throw std::invalid_argument(std::string(what) + ": " + std::to_string(value) +
+                                " too large for an image");
   }
   return static_cast<int>(value);
 }
@@ -76,15 +78,16 @@ uint16_t QuantiseDb(float db, double min_db, double max_db, int bits) {
 
 WaterfallBuilder::WaterfallBuilder(uint32_t samples_per_channel) : samples_(samples_per_channel) {
   if (samples_ == 0 || samples_ > static_cast<uint32_t>(INT32_MAX / 2)) {
-    throw std::invalid_argument("waterfall samples_per_channel: " + std::to_string(samples_) + " (1..2^30)");
+    throw std::invalid_argument("waterfall samples_per_channel: " + std::to_string(samples_) +
+                                " (1..2^30)");
   }
 }
 
 void WaterfallBuilder::AddPing(std::span<const float> port_db, std::span<const float> starboard_db,
                                std::span<const uint16_t> port_ids,
                                std::span<const uint16_t> starboard_ids) {
-  if (port_db.size() != samples_ || starboard_db.size() != samples_ || port_ids.size() != samples_ ||
-      starboard_ids.size() != samples_) {
+  if (port_db.size() != samples_ || starboard_db.size() != samples_ ||
+      port_ids.size() != samples_ || starboard_ids.size() != samples_) {
     throw std::invalid_argument("waterfall ping " + std::to_string(rows_) + ": sizes port_db " +
                                 std::to_string(port_db.size()) + ", starboard_db " +
                                 std::to_string(starboard_db.size()) + ", port_ids " +
@@ -99,18 +102,22 @@ void WaterfallBuilder::AddPing(std::span<const float> port_db, std::span<const f
   ++rows_;
 }
 
-void WaterfallBuilder::WritePng(const std::string& path, int bits, double min_db, double max_db) const {
+void WaterfallBuilder::WritePng(const std::string& path, int bits, double min_db,
+                                double max_db) const {
   const int cols = CheckedInt(width(), "waterfall width");
   const float* db = db_.data();
-  WriteGreyPng(path, CheckedInt(rows_, "waterfall rows"), cols, bits, min_db, max_db,
-               [db, cols](int r, int c) { return db[static_cast<size_t>(r) * static_cast<size_t>(cols) + static_cast<size_t>(c)]; });
+  WriteGreyPng(
+      path, CheckedInt(rows_, "waterfall rows"), cols, bits, min_db, max_db,
+      [db, cols](int r, int c) {
+        return db[static_cast<size_t>(r) * static_cast<size_t>(cols) + static_cast<size_t>(c)];
+      });
 }
 
 void WaterfallBuilder::WriteMaskPng(const std::string& path) const {
   if (rows_ == 0) throw std::invalid_argument(path + ": waterfall has no pings");
   // cv::Mat over our buffer: imwrite only reads it.
-  const cv::Mat image(CheckedInt(rows_, "waterfall rows"), CheckedInt(width(), "waterfall width"), CV_16UC1,
-                      const_cast<uint16_t*>(ids_.data()));
+  const cv::Mat image(CheckedInt(rows_, "waterfall rows"), CheckedInt(width(), "waterfall width"),
+                      CV_16UC1, const_cast<uint16_t*>(ids_.data()));
   WritePngImage(path, image);
 }
 
@@ -122,13 +129,15 @@ void WriteWaterColumnPng(const std::string& path, uint32_t beams, uint32_t bins,
                          std::span<const float> db, double min_db, double max_db, int bits) {
   if (beams == 0 || bins == 0 || db.size() != uint64_t{beams} * bins) {
     throw std::invalid_argument(path + ": water column db size " + std::to_string(db.size()) +
-                                " != beams " + std::to_string(beams) + " x bins " + std::to_string(bins));
+                                " != beams " + std::to_string(beams) + " x bins " +
+                                std::to_string(bins));
   }
   const float* values = db.data();
   const size_t stride = bins;
-  WriteGreyPng(path, CheckedInt(bins, "water column bins"), CheckedInt(beams, "water column beams"), bits,
-               min_db, max_db,
-               [values, stride](int bin, int beam) { return values[static_cast<size_t>(beam) * stride + static_cast<size_t>(bin)]; });
+  WriteGreyPng(path, CheckedInt(bins, "water column bins"), CheckedInt(beams, "water column beams"),
+               bits, min_db, max_db, [values, stride](int bin, int beam) {
+                 return values[static_cast<size_t>(beam) * stride + static_cast<size_t>(bin)];
+               });
 }
 
 }  // namespace bathyray

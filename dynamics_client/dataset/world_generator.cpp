@@ -165,6 +165,8 @@ GeneratedWorld GenerateWorld(const v1::DatasetConfig& config, const LoadedCatalo
     const std::string path = file.is_absolute() ? file.string() : (std::filesystem::path(config_dir) / file).string();
     world.seabed = LoadBathymetryGrid(path, "terrain.bathymetry_files[" + std::to_string(k) + "]", terrain,
                                       sample_seed, &world.terrain);
+    // As the config names it, so world.json does not depend on where the config lies.
+    world.terrain.bathymetry_file = terrain.bathymetry_files(k);
   } else {
     world.seabed = SynthesiseTerrain(terrain, sample_seed, &world.terrain);
   }

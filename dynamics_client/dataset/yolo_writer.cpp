@@ -10,7 +10,8 @@ namespace {
 // Locale-independent fixed notation, correctly rounded from the double.
 void AppendFixed6(std::string& out, double value) {
   char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::fixed, 6);
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof(buffer), value, std::chars_format::fixed, 6);
   out.append(buffer, result.ptr);
 }
 
@@ -22,7 +23,8 @@ std::string Quoted(std::string_view text) {
       out += '\\';
       out += c;
     } else if (static_cast<unsigned char>(c) < 0x20) {
-      throw std::invalid_argument("yolo dataset yaml: control character in \"" + std::string(text) + "\"");
+      throw std::invalid_argument("yolo dataset yaml: control character in \"" + std::string(text) +
+                                  "\"");
     } else {
       out += c;
     }
@@ -44,12 +46,11 @@ std::string YoloLabelLine(uint32_t class_index, const MaskInstance& instance, ui
                           uint32_t height) {
   if (width == 0 || height == 0 || instance.x_min > instance.x_max ||
       instance.y_min > instance.y_max || instance.x_max >= width || instance.y_max >= height) {
-    throw std::invalid_argument("yolo label of object " + std::to_string(instance.object_id) +
-                                ": box x " + std::to_string(instance.x_min) + ".." +
-                                std::to_string(instance.x_max) + ", y " +
-                                std::to_string(instance.y_min) + ".." +
-                                std::to_string(instance.y_max) + " not inside image " +
-                                std::to_string(width) + " x " + std::to_string(height));
+    throw std::invalid_argument(
+        "yolo label of object " + std::to_string(instance.object_id) + ": box x " +
+        std::to_string(instance.x_min) + ".." + std::to_string(instance.x_max) + ", y " +
+        std::to_string(instance.y_min) + ".." + std::to_string(instance.y_max) +
+        " not inside image " + std::to_string(width) + " x " + std::to_string(height));
   }
   const double w = static_cast<double>(width);
   const double h = static_cast<double>(height);

@@ -652,6 +652,7 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
     const double t_s = std::round(static_cast<double>(step) * dt_s * 1e9) / 1e9;
     pacer.WaitUntil(t_s);
     if (options.stop != nullptr && options.stop->load(std::memory_order_relaxed)) {
+      stream.Abort();
       throw RunInterrupted();
     }
     if (!faults.empty()) {

@@ -43,6 +43,17 @@ FrameStream::~FrameStream() {
   for (auto& lane : lanes_) lane->thread.join();
 }
 
+void FrameStream::Abort() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stopping_ = true;
+  aborted_ = true;
+  queue_.clear();
+  for (auto& lane : lanes_) {
+    if (lane->context) lane->context->TryCancel();
+  }
+  changed_.notify_all();
+}
+
 void FrameStream::Send(v1::RenderRequest request) {
   std::unique_lock<std::mutex> lock(mutex_);
   const auto full = [&] { return queue_.size() + in_flight_.size() >= options_.window; };
@@ -256,7 +267,7 @@ bool FrameStream::RunStream(Lane* lane, std::unique_lock<std::mutex>& lock) {
       closing = true;
       lane->lifetime = std::min(options_.stream_lifetime, 2 * lane->lifetime);
     }
-    if (stopping_ && queue_.empty() && lane->in_flight == 0) break;
+    if (stopping_ && queue_.empty() && (lane->in_flight == 0 || aborted_)) break;
     if (closing && lane->in_flight == 0) break;
     if (lane->upload_wanted && options_.scene) {
       lane->upload_wanted = false;

@@ -88,6 +88,10 @@ class FrameStream {
   bool Arrived(uint64_t sequence) const;
   // Waits for the result of `sequence` (a frame that was sent or failed).
   void Take(uint64_t sequence, v1::RenderResult* result, Clock::time_point* arrival);
+  // Gives up on every frame not yet answered: drops the queue and cancels the open
+  // streams, so the destructor returns at once (a run that was interrupted). Frames
+  // not taken are lost; no call but the destructor may follow.
+  void Abort();
   // Frames queued or in flight.
   size_t outstanding() const;
   // Streams opened again after one broke.
@@ -153,6 +157,7 @@ class FrameStream {
   uint64_t resent_ = 0;
   uint64_t uploads_ = 0;
   bool stopping_ = false;
+  bool aborted_ = false;
   std::vector<std::unique_ptr<Lane>> lanes_;
 };
 

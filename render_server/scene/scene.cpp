@@ -1,5 +1,6 @@
 #include "render_server/scene/scene.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "proto/proto_conversions.h"
@@ -48,7 +49,9 @@ Scene::Scene(std::string scene_id, std::string name, std::vector<SceneMesh> mesh
   info_.set_name(std::move(name));
   info_.set_triangle_count(triangles);
   info_.set_vertex_count(vertices);
-  info_.set_object_count(static_cast<uint32_t>(meshes_.empty() ? 0 : meshes_.size() - 1));
+  // Objects only: a material map splits the seabed (object id 0) into several meshes.
+  info_.set_object_count(static_cast<uint32_t>(std::count_if(
+      meshes_.begin(), meshes_.end(), [](const SceneMesh& m) { return m.object_id != 0; })));
   if (!bounds.isEmpty()) {
     ToProto(Eigen::Vector3d(bounds.min()), info_.mutable_bounds_min_ned_m());
     ToProto(Eigen::Vector3d(bounds.max()), info_.mutable_bounds_max_ned_m());

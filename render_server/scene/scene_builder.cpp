@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "proto/content_hash.h"
 #include "proto/proto_conversions.h"
 #include "render_server/acoustic/seabed_material.h"
+#include "render_server/scene/material_map.h"
 #include "render_server/scene/object_mesh.h"
 #include "render_server/scene/terrain_loader.h"
 #include "render_server/scene/text_scan.h"
@@ -59,6 +61,33 @@ void ResolveFile(const std::filesystem::path& terrains_dir, const std::string& f
   }
 }
 
+// The map's cells are checked where they are parsed (BuildScene), once.
+std::string ValidateMaterialMap(const v1::MaterialMap& map) {
+  const std::string field = "scene.terrain.material_map";
+  const v1::SceneFile& file = map.file();
+  if (file.name().empty()) return field + ".file.name must be set";
+  if (LowercaseExtension(file.name()) != ".asc") {
+    return field + ".file " + Quoted(file.name()) + " must be an ESRI ASCII grid (.asc)";
+  }
+  if (file.content().empty()) return field + ".file " + Quoted(file.name()) + " is empty";
+  if (!file.sidecar_content().empty()) {
+    return field + ".file " + Quoted(file.name()) + " has a sidecar, but a material map takes none";
+  }
+  if (map.materials_size() < 1 || map.materials_size() > kMaxMaterialClasses) {
+    return field + ".materials must name 1 to " + std::to_string(kMaxMaterialClasses) +
+           " materials (class code k names materials[k]), got " + std::to_string(map.materials_size());
+  }
+  for (int k = 0; k < map.materials_size(); ++k) {
+    const std::optional<SeabedMaterial> material =
+        map.materials(k).empty() ? std::nullopt : ParseSeabedMaterial(map.materials(k));
+    if (!material || *material == SeabedMaterial::kObject) {
+      return field + ".materials[" + std::to_string(k) + "] " + Quoted(map.materials(k)) +
+             " is not a seabed material (mud, sand, gravel, rock)";
+    }
+  }
+  return {};
+}
+
 void HashFile(const v1::SceneFile& file, ContentHasher* hasher) {
   hasher->Add(LowercaseExtension(file.name()));
   hasher->Add(file.content());
@@ -70,6 +99,10 @@ void HashFile(const v1::SceneFile& file, ContentHasher* hasher) {
 void ResolveSceneFiles(const std::filesystem::path& terrains_dir, v1::SceneDescription* scene) {
   v1::SceneFile* terrain = scene->mutable_terrain()->mutable_file();
   ResolveFile(terrains_dir, "scene.terrain.file", LowercaseExtension(terrain->name()) == ".png", terrain);
+  if (scene->terrain().has_material_map()) {
+    ResolveFile(terrains_dir, "scene.terrain.material_map.file", false,
+                scene->mutable_terrain()->mutable_material_map()->mutable_file());
+  }
   for (int i = 0; i < scene->objects_size(); ++i) {
     ResolveFile(terrains_dir, "scene.objects[" + std::to_string(i) + "].mesh", false,
                 scene->mutable_objects(i)->mutable_mesh());
@@ -90,6 +123,10 @@ std::string ValidateSceneDescription(const v1::SceneDescription& scene) {
   if (!ParseSeabedMaterial(scene.terrain().material())) {
     return "scene.terrain.material '" + scene.terrain().material() +
            "' is unknown (known: " + KnownMaterialNames() + ")";
+  }
+  if (scene.terrain().has_material_map()) {
+    std::string error = ValidateMaterialMap(scene.terrain().material_map());
+    if (!error.empty()) return error;
   }
   std::set<uint32_t> ids;
   for (int i = 0; i < scene.objects_size(); ++i) {
@@ -125,6 +162,14 @@ std::string ComputeSceneId(const v1::SceneDescription& scene) {
   hasher.AddDouble(scene.terrain().origin_northing_m());
   hasher.AddDouble(scene.terrain().origin_easting_m());
   hasher.Add(scene.terrain().material());
+  // Only with a map, so that the ids of scenes without one stay what they were.
+  if (scene.terrain().has_material_map()) {
+    const v1::MaterialMap& map = scene.terrain().material_map();
+    hasher.Add("material_map");
+    HashFile(map.file(), &hasher);
+    hasher.AddUint(static_cast<uint64_t>(map.materials_size()));
+    for (const std::string& material : map.materials()) hasher.Add(material);
+  }
   hasher.AddUint(static_cast<uint64_t>(scene.objects_size()));
   for (const v1::SceneObject& object : scene.objects()) {
     hasher.AddUint(object.id());
@@ -158,7 +203,18 @@ std::shared_ptr<const Scene> BuildScene(const v1::SceneDescription& scene) {
   if (seabed.mesh_W.triangles.empty()) {
     throw SceneInputError(terrain.file().name() + ": terrain has no triangles");
   }
-  meshes.push_back(std::move(seabed));
+  if (terrain.has_material_map()) {
+    const v1::MaterialMap& map_spec = terrain.material_map();
+    const MaterialMap map = ParseMaterialMap(map_spec.file().content(), map_spec.file().name(),
+                                             map_spec.materials_size(), "scene.terrain.material_map.file");
+    std::vector<SceneMesh> parts = SplitSeabedByMaterial(
+        seabed.mesh_W, map, placement,
+        std::vector<std::string>(map_spec.materials().begin(), map_spec.materials().end()),
+        seabed.material, seabed.name);
+    for (SceneMesh& part : parts) meshes.push_back(std::move(part));
+  } else {
+    meshes.push_back(std::move(seabed));
+  }
 
   for (const v1::SceneObject& object : scene.objects()) {
     SceneMesh placed;

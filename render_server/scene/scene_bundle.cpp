@@ -40,6 +40,9 @@ std::string FindFileWithoutContent(const v1::SceneDescription& scene) {
   const v1::SceneFile& terrain = scene.terrain().file();
   std::string error =
       CheckFile(terrain, "scene.terrain.file", LowercaseExtension(terrain.name()) == ".png");
+  if (error.empty() && scene.terrain().has_material_map()) {
+    error = CheckFile(scene.terrain().material_map().file(), "scene.terrain.material_map.file", false);
+  }
   for (int i = 0; error.empty() && i < scene.objects_size(); ++i) {
     error =
         CheckFile(scene.objects(i).mesh(), "scene.objects[" + std::to_string(i) + "].mesh", false);
