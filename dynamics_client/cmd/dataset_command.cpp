@@ -83,6 +83,9 @@ int DatasetCommand::Run() {
   std::printf("  time      %.1f s, %.2f samples/min, %.1f frames/s\n", s.wall_time_s,
               s.wall_time_s > 0.0 ? 60.0 * flown / s.wall_time_s : 0.0,
               s.wall_time_s > 0.0 ? static_cast<double>(s.frames_this_run) / s.wall_time_s : 0.0);
+  if (s.renderer_busy_fraction >= 0.0) {
+    std::printf("  renderers %.0f %% busy (embedded workers)\n", 100.0 * s.renderer_busy_fraction);
+  }
   if (!s.first_error.empty()) std::printf("  error     %s\n", s.first_error.c_str());
   if (s.interrupted) {
     std::printf("  stopped   run the same command again to resume\n");

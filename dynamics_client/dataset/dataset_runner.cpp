@@ -235,6 +235,8 @@ DatasetSummary RunDataset(const DatasetOptions& options) {
       }
     }
   };
+  const auto [busy_start_s, workers] = connections.front()->EmbeddedWorkerBusy();
+  const auto fly_start = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;
   for (uint32_t t = 0; t < threads && !todo.empty(); ++t) pool.emplace_back(worker, t);
   if (options.progress_terminal) {
@@ -250,6 +252,11 @@ DatasetSummary RunDataset(const DatasetOptions& options) {
   }
   for (std::thread& thread : pool) thread.join();
   meter.Finish();
+  const double fly_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - fly_start).count();
+  if (workers > 0 && fly_s > 0.0 && !todo.empty()) {
+    summary.renderer_busy_fraction =
+        (connections.front()->EmbeddedWorkerBusy().first - busy_start_s) / (fly_s * workers);
+  }
   summary.interrupted = interrupted || (options.stop != nullptr && options.stop->load());
 
   for (uint32_t i = 0; i < n; ++i) {

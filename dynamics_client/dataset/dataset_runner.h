@@ -50,6 +50,10 @@ struct DatasetSummary {
   std::string first_error;
   double wall_time_s = 0.0;
   std::string render_description;
+  // Embedded service only: the share of the flying time (from the first sample's start
+  // to the last one's end) its render workers spent rendering; -1 for remote servers
+  // (their /metrics give bathyray_worker_busy_seconds).
+  double renderer_busy_fraction = -1.0;
 };
 
 // Throws std::runtime_error / std::invalid_argument for a bad config or an OUT that

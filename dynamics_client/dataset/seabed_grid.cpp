@@ -32,6 +32,21 @@ std::string Header(const SeabedGrid& grid) {
   return header;
 }
 
+// Header, then the rows from the north edge down, append(node, text) writing each value.
+template <typename AppendValue>
+std::string GridText(const SeabedGrid& grid, std::size_t bytes_per_value, AppendValue append) {
+  std::string text = Header(grid);
+  text.reserve(text.size() + static_cast<std::size_t>(grid.rows) * grid.cols * bytes_per_value);
+  for (int i = grid.rows - 1; i >= 0; --i) {
+    for (int j = 0; j < grid.cols; ++j) {
+      if (j > 0) text += ' ';
+      append(static_cast<std::size_t>(i) * grid.cols + j, &text);
+    }
+    text += '\n';
+  }
+  return text;
+}
+
 }  // namespace
 
 double SeabedGrid::DepthAt(double north_m, double east_m) const {
@@ -122,29 +137,11 @@ void SeabedGrid::Quantise() {
 }
 
 std::string EsriAsciiElevation(const SeabedGrid& grid) {
-  std::string text = Header(grid);
-  text.reserve(text.size() + static_cast<std::size_t>(grid.rows) * grid.cols * 10);
-  for (int i = grid.rows - 1; i >= 0; --i) {
-    for (int j = 0; j < grid.cols; ++j) {
-      if (j > 0) text += ' ';
-      AppendFixed4(-grid.Depth(i, j), &text);
-    }
-    text += '\n';
-  }
-  return text;
+  return GridText(grid, 10, [&](std::size_t n, std::string* text) { AppendFixed4(-grid.depth_m[n], text); });
 }
 
 std::string EsriAsciiMaterialCodes(const SeabedGrid& grid) {
-  std::string text = Header(grid);
-  text.reserve(text.size() + static_cast<std::size_t>(grid.rows) * grid.cols * 2);
-  for (int i = grid.rows - 1; i >= 0; --i) {
-    for (int j = 0; j < grid.cols; ++j) {
-      if (j > 0) text += ' ';
-      text += std::to_string(grid.material_code[static_cast<std::size_t>(i) * grid.cols + j]);
-    }
-    text += '\n';
-  }
-  return text;
+  return GridText(grid, 2, [&](std::size_t n, std::string* text) { *text += std::to_string(grid.material_code[n]); });
 }
 
 }  // namespace bathyray

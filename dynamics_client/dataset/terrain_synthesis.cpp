@@ -9,7 +9,6 @@
 #include "render_server/acoustic/seabed_material.h"
 #include "render_server/scene/esri_ascii_grid.h"
 #include "render_server/scene/png_heightmap.h"
-#include "render_server/scene/scene_error.h"
 #include "render_server/scene/text_scan.h"
 
 namespace bathyray {

@@ -1,4 +1,5 @@
 #include "dynamics_client/transport/render_connection.h"
+#include "render_server/service/render_worker_pool.h"
 
 #include <arpa/inet.h>
 
@@ -40,6 +41,12 @@ bool IsIpv4(const std::string& host) {
 }
 
 }  // namespace
+
+std::pair<double, int> RenderConnection::EmbeddedWorkerBusy() const {
+  if (!embedded_) return {0.0, 0};
+  const RenderWorkerPool& pool = embedded_->service().pool();
+  return {pool.busy_seconds(), pool.threads()};
+}
 
 std::string ChannelTargetForServers(const std::string& servers) {
   const std::vector<std::string> parts = Split(servers);

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include <grpcpp/grpcpp.h>
 
@@ -41,6 +42,9 @@ class RenderConnection {
   // Streams worth keeping open: two per server address (one for the embedded service).
   size_t suggested_lanes() const;
   size_t server_count() const { return server_count_; }
+  // The embedded service's render workers: wall seconds spent rendering (summed over
+  // workers) and their number; {0, 0} for remote servers (scrape their /metrics).
+  std::pair<double, int> EmbeddedWorkerBusy() const;
 
  private:
   RenderConnection() = default;

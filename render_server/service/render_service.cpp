@@ -230,6 +230,7 @@ void RenderServiceImpl::UpdateGauges() const {
   if (metrics_ == nullptr) return;
   metrics_->SetQueueDepth(pool_->queued());
   metrics_->SetInFlight(pool_->running());
+  metrics_->SetWorkerBusy(pool_->busy_seconds(), pool_->threads());
   metrics_->SetScenesCached(scenes_.size(), scenes_.bytes_held());
 }
 

@@ -56,6 +56,10 @@ size_t RenderWorkerPool::running() const {
   return running_;
 }
 
+double RenderWorkerPool::busy_seconds() const {
+  return static_cast<double>(busy_ns_.load(std::memory_order_relaxed)) * 1e-9;
+}
+
 void RenderWorkerPool::WorkerLoop() {
   std::unique_lock lock(mutex_);
   for (;;) {
@@ -66,7 +70,12 @@ void RenderWorkerPool::WorkerLoop() {
     ++running_;
     lock.unlock();
     room_ready_.notify_one();
+    const auto started = std::chrono::steady_clock::now();
     task();  // tasks catch their own exceptions (the service's Guard)
+    busy_ns_.fetch_add(static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                 std::chrono::steady_clock::now() - started)
+                                                 .count()),
+                       std::memory_order_relaxed);
     task = nullptr;
     lock.lock();
     --running_;

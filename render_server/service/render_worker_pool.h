@@ -7,6 +7,7 @@
 // Thread safety: all members may be called from any thread.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
@@ -37,6 +38,9 @@ class RenderWorkerPool {
 
   size_t queued() const;
   size_t running() const;
+  // Wall seconds the workers have spent running tasks, summed over workers, since
+  // start: busy fraction over an interval = delta / (delta_wall * threads()).
+  double busy_seconds() const;
   int threads() const { return static_cast<int>(workers_.size()); }
   size_t max_queued() const { return max_queued_; }
 
@@ -50,6 +54,7 @@ class RenderWorkerPool {
   std::deque<Task> queue_;
   size_t running_ = 0;
   bool stopping_ = false;
+  std::atomic<uint64_t> busy_ns_{0};
   std::vector<std::thread> workers_;
 };
 

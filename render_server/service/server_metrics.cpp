@@ -65,6 +65,8 @@ struct ServerMetrics::Impl {
   prometheus::Counter* rays = nullptr;
   prometheus::Gauge* queue_depth = nullptr;
   prometheus::Gauge* in_flight = nullptr;
+  prometheus::Gauge* worker_busy = nullptr;
+  prometheus::Gauge* workers = nullptr;
   prometheus::Gauge* scenes_cached = nullptr;
   prometheus::Gauge* scene_cache_bytes = nullptr;
   prometheus::Counter* evictions = nullptr;
@@ -127,6 +129,9 @@ ServerMetrics::ServerMetrics(const std::string& listen_address) : impl_(std::mak
   impl_->rays = counter("bathyray_rays_total", "Acoustic rays traced; rate() is rays per second");
   impl_->queue_depth = gauge("bathyray_queue_depth", "Requests waiting for a render worker");
   impl_->in_flight = gauge("bathyray_requests_in_flight", "Requests running on render workers");
+  impl_->worker_busy = gauge("bathyray_worker_busy_seconds",
+                             "Wall seconds render workers spent rendering, summed over workers");
+  impl_->workers = gauge("bathyray_workers", "Render worker threads");
   impl_->scenes_cached = gauge("bathyray_scenes_cached", "Scenes held in the scene cache");
   impl_->scene_cache_bytes =
       gauge("bathyray_scene_cache_bytes", "Estimated memory of the cached scenes, bytes");
@@ -166,6 +171,11 @@ void ServerMetrics::RecordRequest(std::string_view sensor, grpc::StatusCode code
 
 void ServerMetrics::SetQueueDepth(size_t queued) {
   impl_->queue_depth->Set(static_cast<double>(queued));
+}
+
+void ServerMetrics::SetWorkerBusy(double busy_seconds, int workers) {
+  impl_->worker_busy->Set(busy_seconds);
+  impl_->workers->Set(static_cast<double>(workers));
 }
 
 void ServerMetrics::SetInFlight(size_t running) {

@@ -13,6 +13,10 @@
 //   scenes_cached, scene_cache_bytes     gauges
 //   scene_evictions_total                counter
 //   serving                              gauge, 1 serving, 0 draining
+//   worker_busy_seconds, workers         gauges: wall seconds the render workers spent
+//                                        rendering, summed over workers (monotone;
+//                                        updated as requests come and go), and their
+//                                        number: busy fraction = rate(busy) / workers
 //
 // Thread safety: every member function may be called concurrently from any thread.
 // RecordRequest is on every request's path: it does not allocate (the series of each
@@ -61,6 +65,7 @@ class ServerMetrics {
   void SetScenesCached(size_t scenes, uint64_t bytes);
   void RecordSceneEviction();
   void SetServing(bool serving);
+  void SetWorkerBusy(double busy_seconds, int workers);
 
   // The bound HTTP port, 0 when no exposer runs.
   int port() const;
