@@ -51,6 +51,12 @@ add_test(NAME e2e.farm_failover
           $<TARGET_FILE:render_server> $<TARGET_FILE:dynamics_client> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.farm_failover PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 
+# The dataset tool: embedded == two servers, and Ctrl-C + resume == uninterrupted.
+add_test(NAME e2e.dataset_farm_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/dataset_farm_resume.sh
+          $<TARGET_FILE:render_server> $<TARGET_FILE:dynamics_client> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.dataset_farm_resume PROPERTIES TIMEOUT 300)
+
 # The benchmark report generator on a fixture and on one tiny real run of the suite.
 add_test(NAME bench.report_tiny
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_report_test.py
