@@ -28,8 +28,10 @@ import urllib.request
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def run_dataset(client, config, out, servers=None):
+def run_dataset(client, config, out, servers=None, concurrent=0):
     cmd = [client, "dataset", "--config", config, "--out", out]
+    if concurrent:
+        cmd += ["--concurrent", str(concurrent)]
     if servers:
         cmd += ["--server", servers]
     start = time.monotonic()
@@ -79,6 +81,8 @@ def main():
     ap.add_argument("--repetitions", type=int, default=3)
     ap.add_argument("--server-threads", type=int, default=1,
                     help="worker threads per loopback server (2 servers x 1 = the 2 cores)")
+    ap.add_argument("--concurrent", type=int, default=0,
+                    help="samples flown at once (default: the tool's, two per server)")
     ap.add_argument("--json", default="")
     args = ap.parse_args()
     client = os.path.join(args.bin_dir, "dynamics_client", "dynamics_client")
@@ -95,14 +99,14 @@ def main():
     try:
         for rep in range(args.repetitions):
             out = os.path.join(work, f"embedded_{rep}")
-            results["embedded"].append(run_dataset(client, config, out))
+            results["embedded"].append(run_dataset(client, config, out, None, args.concurrent))
             shutil.rmtree(out, ignore_errors=True)
         servers = [start_server(server_bin, work, n, args.server_threads) for n in ("a", "b")]
         target = ",".join(f"127.0.0.1:{port}" for _, port, _ in servers)
         for rep in range(args.repetitions):
             before = [scrape(m) for _, _, m in servers]
             out = os.path.join(work, f"farm_{rep}")
-            r = run_dataset(client, config, out, target)
+            r = run_dataset(client, config, out, target, args.concurrent)
             after = [scrape(m) for _, _, m in servers]
             busy_s = sum(a["bathyray_worker_busy_seconds"] - b["bathyray_worker_busy_seconds"]
                          for a, b in zip(after, before))

@@ -32,8 +32,10 @@ struct PingRecord {
   double altitude_m = 0.0;
 };
 
+// The mask value of one sample: the object id hit, 0 the seabed, 65535 nothing hit
+// (the water column before the first bottom return, beyond the seabed's reach).
 uint16_t TruthId(const v1::SampleTruth& truth) {
-  if (truth.hit_ned_m_size() == 0) return 0;
+  if (truth.hit_ned_m_size() == 0) return 65535;
   return static_cast<uint16_t>(std::min<uint32_t>(truth.object_id(), 65534));
 }
 
@@ -68,10 +70,10 @@ class SideScanSampleLog : public SensorLog {
                                " samples, the spec " + std::to_string(n));
     }
     for (size_t k = 0; k < n; ++k) {
-      port_ids_[k] = k < static_cast<size_t>(ping.truth().port_size()) ? TruthId(ping.truth().port(static_cast<int>(k))) : 0;
+      port_ids_[k] = k < static_cast<size_t>(ping.truth().port_size()) ? TruthId(ping.truth().port(static_cast<int>(k))) : 65535;
       starboard_ids_[k] = k < static_cast<size_t>(ping.truth().starboard_size())
                               ? TruthId(ping.truth().starboard(static_cast<int>(k)))
-                              : 0;
+                              : 65535;
     }
     waterfall_.AddPing({ping.port().data(), n}, {ping.starboard().data(), n}, port_ids_, starboard_ids_);
     sample_spacing_m_ = ping.sample_spacing_m();
@@ -191,6 +193,7 @@ class SideScanSampleLog : public SensorLog {
     info.note = "sample " + context_.sample_name + " " + config_.name().substr(0, 16) +
                 "; local grid: E = NED y, N = NED x, m";
     const double frequency_khz = spec_.signal().frequency_hz() / 1000.0;
+    info.ping_period_s = static_cast<float>(1.0 / config_.rate_hz());
     for (int side = 0; side < 2; ++side) {
       XtfChannel& channel = info.channels[static_cast<size_t>(side)];
       channel.name = side == 0 ? "port" : "starboard";

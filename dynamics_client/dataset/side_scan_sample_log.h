@@ -2,7 +2,7 @@
 // channels' levels (dB after TVG), the ground-truth object id of every sample (the
 // strongest ray's), the quantised levels and the vehicle pose; at the end it writes
 //   sensors/NAME_waterfall.png   8- or 16-bit grey, output.side_scan_min/max_db
-//   sensors/NAME_mask.png        16-bit object ids (0 seabed or nothing hit)
+//   sensors/NAME_mask.png        16-bit object ids (0 seabed, 65535 nothing hit)
 //   sensors/NAME_db.npy          float32 dB, pings x (2 x samples)
 //   sensors/NAME_waterfall.txt   YOLO labels of the waterfall
 //   sensors/NAME.xtf             XTF (output.xtf, default on)
