@@ -188,14 +188,18 @@ DatasetSummary RunDataset(const DatasetOptions& options) {
     RenderConnection& own = *connections[thread_index % connections.size()];
     while (true) {
       uint32_t index = 0;
+      bool tail = false;
       {
         std::lock_guard<std::mutex> lock(mutex);
         if (next >= todo.size() || interrupted) return;
+        // The last samples (one per thread) go to the whole farm: a pinned server that
+        // has nothing left to start would otherwise idle while the others finish.
+        tail = todo.size() - next <= threads;
         index = todo[next++];
       }
       std::string error;
       for (int attempt = 0; attempt < 2; ++attempt) {
-        RenderConnection& connection = attempt == 0 || !farm ? own : *farm;
+        RenderConnection& connection = (attempt == 0 && !tail) || !farm ? own : *farm;
         try {
           SampleReport report = RunSample(setup, seed, index, connection, options.out_dir, options.stop);
           std::lock_guard<std::mutex> lock(mutex);

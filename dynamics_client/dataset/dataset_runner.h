@@ -9,8 +9,9 @@
 //   OUT/summary.json            samples, images, frames, objects placed, labels per class
 // Samples are independent and seeded by index, so the files do not depend on the farm,
 // the concurrency or interruptions. Samples on a farm are pinned to servers (sample
-// threads take servers in turn), so each server builds only its samples' scenes; a
-// sample that fails is flown again once over the whole farm.
+// threads take servers in turn), so each server builds only its samples' scenes; the
+// last samples (one per thread) are spread over the whole farm so that no server idles
+// while the others finish; a sample that fails is flown again once over the farm.
 #pragma once
 
 #include <atomic>
