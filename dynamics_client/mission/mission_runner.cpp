@@ -324,7 +324,10 @@ class VehicleRunner {
         }
         if (result.status_code() != 0) {
           ++run->frames_failed;
-          if (run->first_error.empty()) {
+          // The failure of the earliest request, not the first to arrive: the same
+          // on every farm.
+          if (front.sequence < run->first_error_sequence) {
+            run->first_error_sequence = front.sequence;
             run->first_error = track.config->name() + ": " + result.status_message();
           }
         } else {
@@ -361,7 +364,8 @@ class VehicleRunner {
             ++run->frames_ok;
           } else {
             ++run->frames_failed;
-            if (run->first_error.empty()) {
+            if (front.first_sequence + r < run->first_error_sequence) {
+              run->first_error_sequence = front.first_sequence + r;
               run->first_error = track.config->name() + " ray: " + result.status_message();
             }
           }

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -77,7 +78,9 @@ struct RunSummary {
   uint64_t frames_resent = 0;
   uint64_t scene_uploads = 0;
   std::string scene_id;
+  // The failure of the earliest request (lowest sequence), whenever it arrived.
   std::string first_error;
+  uint64_t first_error_sequence = UINT64_MAX;
   double wall_time_s = 0.0;  // not written to the JSON files
   std::vector<VehicleSummary> vehicles;
   std::vector<FaultRecord> faults;
