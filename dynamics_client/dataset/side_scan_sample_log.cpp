@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <limits>
+#include <map>
 #include <stdexcept>
 
-#include <google/protobuf/util/json_util.h>
 #include <nlohmann/json.hpp>
 
 #include "dynamics_client/dataset/dataset_json.h"
@@ -208,7 +206,10 @@ class SideScanSampleLog : public SensorLog {
       channel.slant_range_m = spec_.max_range_m();
     }
     XtfWriter writer(path, info);
-    const double sound_speed_mps = 1500.0;
+    // Mackenzie's sound speed at the sensor's depth in the sample's water.
+    const v1::WaterSpec& water = spec_.signal().water();
+    const double temperature_c = water.has_temperature_c() ? water.temperature_c() : 10.0;
+    const double salinity_psu = water.has_salinity_psu() ? water.salinity_psu() : 35.0;
     for (size_t i = 0; i < pings_.size(); ++i) {
       const PingRecord& record = pings_[i];
       XtfPing ping;
@@ -231,7 +232,8 @@ class SideScanSampleLog : public SensorLog {
       const double dt_s = std::abs(pings_[j].t_s - record.t_s);
       const double dist_m = (ToEigen(pings_[j].X_WB.position_m()) - p).head<2>().norm();
       ping.speed_knots = static_cast<float>(dt_s > 0.0 ? dist_m / dt_s * 3600.0 / 1852.0 : 0.0);
-      ping.sound_velocity_mps = static_cast<float>(sound_speed_mps);
+      ping.sound_velocity_mps = static_cast<float>(
+          MackenzieSoundSpeedMps(temperature_c, salinity_psu, std::max(0.0, p.z())));
       ping.port.resize(n);
       ping.starboard.resize(n);
       if (has_quantised_) {
