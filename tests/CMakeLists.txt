@@ -24,13 +24,19 @@ add_library(bathyray_grpc_std_stubs STATIC ${health_base}.pb.cc ${health_base}.g
 target_include_directories(bathyray_grpc_std_stubs PUBLIC ${BATHYRAY_STD_GEN})
 target_link_libraries(bathyray_grpc_std_stubs PUBLIC PkgConfig::GRPCPP grpc++_reflection)
 
+set(BATHYRAY_TEST_TMPDIR ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${BATHYRAY_TEST_TMPDIR})
+
 # One GoogleTest binary per source folder; its tests mirror the folder's files.
 function(bathyray_add_test_binary name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock bathyray::warnings)
   target_compile_definitions(${name} PRIVATE BATHYRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300)
+  # ::testing::TempDir() is this build tree's own folder, so test runs of two build
+  # trees (or a CI run next to a developer's) never write each other's files.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 300
+    ENVIRONMENT "TEST_TMPDIR=${BATHYRAY_TEST_TMPDIR}")
 endfunction()
 
 bathyray_add_test_binary(proto_tests proto bathyray::proto)
@@ -69,3 +75,10 @@ add_test(NAME e2e.soak
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/soak.sh
           $<TARGET_FILE:render_server> $<TARGET_FILE:load_bench>)
 set_tests_properties(e2e.soak PROPERTIES TIMEOUT 300)
+
+# The control port in lock-step: example_controller (another process) holds depth and
+# flies waypoints from the port's sensors; two runs give identical trajectories.
+add_test(NAME e2e.control_port
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/control_port.sh
+          $<TARGET_FILE:dynamics_client> $<TARGET_FILE:example_controller> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e.control_port PROPERTIES TIMEOUT 300)
