@@ -11,8 +11,10 @@ file(GLOB_RECURSE BATHYRAY_CLIENT_SRCS CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/import/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dataset/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/control/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cmd/*.cpp)
 list(FILTER BATHYRAY_CLIENT_SRCS EXCLUDE REGEX ".*/cmd/dynamics_client_main\\.cpp$")
+list(FILTER BATHYRAY_CLIENT_SRCS EXCLUDE REGEX ".*/control/example_controller_main\\.cpp$")
 
 add_library(bathyray_dynamics_client STATIC ${BATHYRAY_CLIENT_SRCS})
 add_library(bathyray::dynamics_client ALIAS bathyray_dynamics_client)
@@ -26,3 +28,8 @@ target_compile_definitions(bathyray_dynamics_client PRIVATE
 
 add_executable(dynamics_client cmd/dynamics_client_main.cpp)
 target_link_libraries(dynamics_client PRIVATE bathyray::dynamics_client bathyray::warnings)
+
+# A controller in another process for the control port (control/control_port.h):
+# holds a depth and follows waypoints from the port's sensor readings alone.
+add_executable(example_controller control/example_controller_main.cpp)
+target_link_libraries(example_controller PRIVATE bathyray::proto CLI11::CLI11 bathyray::warnings)

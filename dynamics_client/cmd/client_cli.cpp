@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,7 @@
 #include "dynamics_client/cmd/dataset_command.h"
 #include "dynamics_client/cmd/import_command.h"
 #include "dynamics_client/cmd/render_command.h"
+#include "dynamics_client/control/control_port.h"
 #include "dynamics_client/mission/mission_runner.h"
 #include "dynamics_client/mission/run_setup.h"
 #include "dynamics_client/transport/render_connection.h"
@@ -119,6 +121,22 @@ int DynamicsClientMain(int argc, char** argv) {
                   "render streams kept open (default: two per server); frames are spread "
                   "over them and re-sent elsewhere when a server is lost");
 
+  std::string control_port, control_mode = "real-time", control_port_file;
+  double command_timeout_s = 1.0;
+  run->add_option("--control-port", control_port,
+                  "serve the control port (gRPC VehicleService) on PORT or HOST:PORT "
+                  "(PORT alone: 127.0.0.1; 0 picks a free port)");
+  run->add_option("--control-mode", control_mode,
+                  "real-time (paced to the wall clock) or lock-step (the controller "
+                  "advances the clock)")
+      ->check(CLI::IsMember({"real-time", "lock-step"}))->capture_default_str();
+  run->add_option("--command-timeout", command_timeout_s,
+                  "seconds without a command before the failsafe (thrusters 0, fins 0); "
+                  "wall time in real-time mode, simulation time in lock-step; 0 = never")
+      ->capture_default_str();
+  run->add_option("--control-port-file", control_port_file,
+                  "write the bound control port number to this file");
+
   RenderCommandOptions render_options;
   CLI::App* render = app.add_subcommand("render", "render one frame at one pose to JSON");
   render->add_option("--scene", render_options.scene_path, "scene file or bare terrain file")
@@ -182,7 +200,39 @@ int DynamicsClientMain(int argc, char** argv) {
         setup.scenario.mutable_pacing()->set_speedup(speedup);
       }
       auto connection = RenderConnection::Open(server, security);
-      const RunSummary summary = RunMission(setup, *connection, out_dir, lanes);
+      RunOptions run_options;
+      run_options.lanes = lanes;
+      std::unique_ptr<ControlPort> control;
+      if (!control_port.empty()) {
+        ControlPortOptions control_options;
+        control_options.address = ControlPortAddress(control_port);
+        control_options.mode =
+            control_mode == "lock-step" ? ControlMode::kLockStep : ControlMode::kRealTime;
+        control_options.command_timeout_s = command_timeout_s;
+        std::filesystem::create_directories(out_dir);
+        control_options.events_csv_path =
+            (std::filesystem::path(out_dir) / "control_events.csv").string();
+        // Real time paces the run to the wall clock; lock-step runs as fast as the
+        // controller grants steps.
+        setup.scenario.mutable_pacing()->set_mode(control_options.mode == ControlMode::kRealTime
+                                                      ? v1::Pacing::REAL_TIME
+                                                      : v1::Pacing::OFFLINE);
+        control = std::make_unique<ControlPort>(control_options);
+        std::printf("control port %d (%s)\n", control->port(), control_mode.c_str());
+        std::fflush(stdout);
+        if (!control_port_file.empty()) {
+          std::FILE* file = std::fopen(control_port_file.c_str(), "w");
+          if (file == nullptr) throw std::runtime_error(control_port_file + ": cannot write");
+          std::fprintf(file, "%d\n", control->port());
+          std::fclose(file);
+        }
+        run_options.control = control.get();
+      } else if (!control_port_file.empty() || command_timeout_s != 1.0 ||
+                 control_mode != "real-time") {
+        throw std::invalid_argument(
+            "run: --control-mode, --command-timeout and --control-port-file need --control-port");
+      }
+      const RunSummary summary = RunMission(setup, *connection, out_dir, run_options);
       WriteSummaryJson(summary, (std::filesystem::path(out_dir) / "summary.json").string());
       WriteRunJson(setup, summary, (std::filesystem::path(out_dir) / "run.json").string());
       PrintSummary(setup, summary, *connection, out_dir);

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dynamics_client/actuators/actuator_commands.h"
+#include "dynamics_client/control/control_hook.h"
 #include "dynamics_client/dynamics/vehicle_model.h"
 #include "dynamics_client/dynamics/vehicle_plant.h"
 #include "dynamics_client/environment/environment_model.h"
@@ -101,7 +102,8 @@ class VehicleRunner {
         index_(index),
         environment_(environment),
         model_(MakeVehicleModel(setup.vehicle)),
-        plant_(model_, environment, VehicleSeed(scenario.seed(), index), InitialState(setup)) {
+        plant_(model_, environment, VehicleSeed(scenario.seed(), index), InitialState(setup)),
+        control_(index == 0 ? options.control : nullptr) {
     const std::filesystem::path dir = std::filesystem::path(out_dir) / setup.out_subdir;
     std::filesystem::create_directories(dir / "sensors");
     commands_.thruster.assign(model_.thrusters.size(), 0.0);
@@ -190,6 +192,18 @@ class VehicleRunner {
       ++next_command_;
     }
     if (mission_) mission_->Update(t_s, dt_s, plant_.state(), altitude_m_, &commands_);
+    if (control_ != nullptr) control_->ApplyCommands(t_s, dt_s, plant_.state(), &commands_);
+  }
+
+  // What the control port tells its controller about this vehicle.
+  ControlVehicleInfo ControlInfo() const {
+    ControlVehicleInfo info;
+    info.vehicle = model_.name;
+    info.model = &model_;
+    info.water_density_kgpm3 = environment_.water_density_kgpm3;
+    for (const InternalTrack& track : internal_) info.sensors.push_back(track.config->name());
+    for (const RenderedTrack& track : rendered_) info.sensors.push_back(track.config->name());
+    return info;
   }
 
   void WriteTrajectoryRow(double t_s) {
@@ -339,6 +353,9 @@ class VehicleRunner {
         }
         if (late) ++run->frames_late;
         track.log->AddWithVehiclePose(result, late, front.X_WB);
+        if (control_ != nullptr) {
+          control_->OnFrame(track.config->name(), front.t_s, front.sequence, late, result);
+        }
         track.pending.pop_front();
       }
     }
@@ -471,6 +488,9 @@ class VehicleRunner {
     ++track.summary.frames;
     if (valid) ++track.summary.returns;
     const std::span<const double> row = track.sensor->LastRow();
+    if (control_ != nullptr) {
+      control_->OnReading(track.config->name(), track.sensor->CsvHeader(), row, valid);
+    }
     if (track.altitude_column >= 0 && track.bottom_lock_column >= 0) {
       const bool locked = valid && row[static_cast<size_t>(track.bottom_lock_column)] > 0.5;
       altitude_m_ = locked ? row[static_cast<size_t>(track.altitude_column)]
@@ -499,6 +519,7 @@ class VehicleRunner {
   const EnvironmentModel& environment_;
   VehicleModel model_;
   VehiclePlant plant_;
+  ControlHook* control_ = nullptr;  // first vehicle only
   ActuatorCommands commands_;
   std::map<std::string, size_t> thruster_index_;
   std::map<std::string, size_t> fin_index_;
@@ -628,6 +649,13 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
         std::make_unique<VehicleRunner>(setup.vehicles[i], i, scenario, environment, out_dir,
                                         options));
   }
+  if (options.control != nullptr && !vehicles.empty()) {
+    ControlVehicleInfo info = vehicles.front()->ControlInfo();
+    info.scenario = scenario.name();
+    info.step_s = dt_s;
+    info.duration_s = duration_s;
+    options.control->Start(info);
+  }
   FaultSchedule faults(scenario.faults(), FaultTargets(setup));
   std::vector<FaultTransition> transitions;
 
@@ -680,6 +708,9 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
       vehicle->RequestDueFrames(t_s, duration_s, summary.scene_id, server_down, &sequence,
                                 &stream);
       vehicle->DrainFrames(&stream, pacer, /*wait=*/false, wait_for_rays, &summary);
+      if (options.control != nullptr && vehicle == vehicles.front()) {
+        options.control->BeforeCommands(t_s, step);
+      }
       vehicle->UpdateCommands(t_s, dt_s);
       if (write_trajectory) vehicle->WriteTrajectoryRow(t_s);
     }
@@ -696,6 +727,7 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
   summary.frames_resent = stream.resent();
   summary.scene_uploads = stream.uploads();
   for (auto& vehicle : vehicles) summary.vehicles.push_back(vehicle->Finish());
+  if (options.control != nullptr) options.control->Finish(duration_s);
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return summary;

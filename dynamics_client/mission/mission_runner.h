@@ -32,6 +32,8 @@
 
 namespace bathyray {
 
+class ControlHook;
+
 struct VehicleSummary {
   std::string name;          // the run's name for the vehicle
   std::string vehicle_name;  // VehicleSpec.name
@@ -102,6 +104,8 @@ struct RunOptions {
       make_sensor_log;
   // Checked every step; once true the run stops and RunMission throws RunInterrupted.
   const std::atomic<bool>* stop = nullptr;
+  // The control port (control/control_hook.h): drives the first vehicle; null = none.
+  ControlHook* control = nullptr;
 };
 
 // RunMission stopped by RunOptions::stop; its outputs are incomplete.
