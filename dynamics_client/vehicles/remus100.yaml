@@ -74,7 +74,8 @@ thrusters:
 # has no stall; stall_angle_rad 0 keeps that (the 30 deg limit bounds the lift).
 # Signs as Fossen's Y_r = -q A CL delta_r and Z_s = -q A CL delta_s at x = -0.8 m: a
 # positive rudder pushes the tail to port and turns the vehicle to starboard (N > 0); a
-# positive stern plane pushes the tail up and pitches the nose up (M > 0).
+# positive stern plane pushes the tail up and so pitches the nose down (M = -x Z < 0 at
+# x = -0.8 m; the plant's r x F, confirmed by an open-loop run and example_controller).
 fins:
   - name: rudder
     position_body_m: {x: -0.8, y: 0, z: 0}
