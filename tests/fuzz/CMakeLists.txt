@@ -97,6 +97,7 @@ add_library(fuzz_server STATIC
   ${BATHYRAY_ROOT}/render_server/scene/xyz_soundings.cpp
   ${BATHYRAY_ROOT}/render_server/scene/object_mesh.cpp
   ${BATHYRAY_ROOT}/render_server/scene/terrain_loader.cpp
+  ${BATHYRAY_ROOT}/render_server/scene/material_map.cpp
   ${BATHYRAY_ROOT}/render_server/scene/scene_builder.cpp
   ${BATHYRAY_ROOT}/render_server/scene/scene.cpp
   ${BATHYRAY_ROOT}/render_server/scene/embree_scene.cpp
