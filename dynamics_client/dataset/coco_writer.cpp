@@ -149,6 +149,17 @@ uint64_t UnsignedField(const OrderedJson& object, const char* key, const std::st
   return object[key].get<uint64_t>();
 }
 
+// The "images" and "annotations" arrays, shared by whole files and fragments.
+void WriteImagesAndAnnotations(CocoFileWriter& out, const std::vector<OrderedJson>& images,
+                               const std::vector<OrderedJson>& annotations) {
+  out.BeginArray("images");
+  for (const OrderedJson& image : images) out.Element(image);
+  out.EndArray();
+  out.BeginArray("annotations");
+  for (const OrderedJson& annotation : annotations) out.Element(annotation);
+  out.EndArray();
+}
+
 }  // namespace
 
 void CocoDataset::AddCategory(uint32_t id, std::string name, std::string supercategory) {
@@ -252,24 +263,14 @@ void CocoDataset::Write(const std::string& path) const {
   }
   CocoFileWriter out(path);
   WriteHead(out, info_);
-  out.BeginArray("images");
-  for (const OrderedJson& image : images_) out.Element(image);
-  out.EndArray();
-  out.BeginArray("annotations");
-  for (const OrderedJson& annotation : annotations_) out.Element(annotation);
-  out.EndArray();
+  WriteImagesAndAnnotations(out, images_, annotations_);
   WriteCategories(out, categories_);
   out.Close();
 }
 
 void CocoDataset::WriteFragment(const std::string& path) const {
   CocoFileWriter out(path);
-  out.BeginArray("images");
-  for (const OrderedJson& image : images_) out.Element(image);
-  out.EndArray();
-  out.BeginArray("annotations");
-  for (const OrderedJson& annotation : annotations_) out.Element(annotation);
-  out.EndArray();
+  WriteImagesAndAnnotations(out, images_, annotations_);
   out.Close();
 }
 
