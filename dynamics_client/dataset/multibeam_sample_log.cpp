@@ -77,7 +77,7 @@ class MultibeamSampleLog : public SensorLog {
       const std::string file = WaterColumnFolder() + name;
       WriteWaterColumnPng(context_.Absolute(file), static_cast<uint32_t>(ping.beams_size()),
                           ping.bin_count(), {ping.water_column_db().data(), static_cast<size_t>(ping.water_column_db_size())},
-                          MinDb(), MaxDb());
+                          context_.image_min_db(), context_.image_max_db());
       entry["water_column"] = file;
       entry["bin_size_m"] = ping.bin_size_m();
     }
@@ -108,7 +108,7 @@ class MultibeamSampleLog : public SensorLog {
     json["point_cloud"] = ply;
     json["points"] = vertex_count_;
     if (water_column_) {
-      json["water_column"] = {{"folder", WaterColumnFolder()}, {"min_db", MinDb()}, {"max_db", MaxDb()},
+      json["water_column"] = {{"folder", WaterColumnFolder()}, {"min_db", context_.image_min_db()}, {"max_db", context_.image_max_db()},
                               {"layout", "rows = range bins (top = nearest), columns = beams (left = first)"}};
     }
     json["pings"] = pings_json_;
@@ -129,14 +129,6 @@ class MultibeamSampleLog : public SensorLog {
 
  private:
   std::string WaterColumnFolder() const { return "sensors/" + config_.name() + "_water_column"; }
-  double MinDb() const {
-    const auto& out = *context_.output;
-    return out.side_scan_min_db() != 0.0 || out.side_scan_max_db() != 0.0 ? out.side_scan_min_db() : 100.0;
-  }
-  double MaxDb() const {
-    const auto& out = *context_.output;
-    return out.side_scan_min_db() != 0.0 || out.side_scan_max_db() != 0.0 ? out.side_scan_max_db() : 190.0;
-  }
 
   v1::SensorConfig config_;
   SampleContext context_;

@@ -54,6 +54,11 @@ struct SampleContext {
   std::string Absolute(const std::string& path_in_sample) const {
     return sample_dir + "/" + path_in_sample;
   }
+  // Grey scale of waterfalls and water-column images: output.side_scan_min/max_db,
+  // both unset meaning 100..190 dB.
+  bool db_range_set() const { return output->side_scan_min_db() != 0.0 || output->side_scan_max_db() != 0.0; }
+  double image_min_db() const { return db_range_set() ? output->side_scan_min_db() : 100.0; }
+  double image_max_db() const { return db_range_set() ? output->side_scan_max_db() : 190.0; }
   uint64_t min_label_pixels() const {
     return output->min_label_pixels() > 0 ? output->min_label_pixels() : 4;
   }

@@ -100,9 +100,8 @@ class SideScanSampleLog : public SensorLog {
 
     const v1::DatasetOutput& out = *context_.output;
     const uint32_t bits = out.side_scan_bits() == 16 ? 16 : 8;
-    const bool db_range_set = out.side_scan_min_db() != 0.0 || out.side_scan_max_db() != 0.0;
-    const double min_db = db_range_set ? out.side_scan_min_db() : 100.0;
-    const double max_db = db_range_set ? out.side_scan_max_db() : 190.0;
+    const double min_db = context_.image_min_db();
+    const double max_db = context_.image_max_db();
     const std::string base = "sensors/" + config_.name();
     const std::string image = base + "_waterfall.png", mask = base + "_mask.png",
                       db = base + "_db.npy", labels = base + "_waterfall.txt",
