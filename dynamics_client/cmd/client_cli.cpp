@@ -1,7 +1,9 @@
 #include "dynamics_client/cmd/client_cli.h"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -11,10 +13,13 @@
 #include "dynamics_client/cmd/dataset_command.h"
 #include "dynamics_client/cmd/import_command.h"
 #include "dynamics_client/cmd/render_command.h"
+#include "dynamics_client/cmd/stop_signal.h"
+#include "dynamics_client/control/control_hook_chain.h"
 #include "dynamics_client/control/control_port.h"
 #include "dynamics_client/mission/mission_runner.h"
 #include "dynamics_client/mission/run_setup.h"
 #include "dynamics_client/transport/render_connection.h"
+#include "dynamics_client/ui/console_session.h"
 
 namespace bathyray {
 namespace {
@@ -136,6 +141,16 @@ int DynamicsClientMain(int argc, char** argv) {
       ->capture_default_str();
   run->add_option("--control-port-file", control_port_file,
                   "write the bound control port number to this file");
+  std::string ui_port, ui_root = DefaultConsoleWwwDir(), ui_port_file;
+  bool ui_hold = false;
+  run->add_option("--ui-port", ui_port,
+                  "serve the browser console on PORT or HOST:PORT (PORT alone: 127.0.0.1; "
+                  "0.0.0.0:PORT for phones on the LAN; 0 picks a free port); paces the run "
+                  "in real time unless --pacing says otherwise");
+  run->add_option("--ui-root", ui_root, "folder of the console page (default: this build's)")
+      ->capture_default_str();
+  run->add_option("--ui-port-file", ui_port_file, "write the bound console port number to this file");
+  run->add_flag("--ui-hold", ui_hold, "keep serving the console after the run ends, until Ctrl-C");
 
   RenderCommandOptions render_options;
   CLI::App* render = app.add_subcommand("render", "render one frame at one pose to JSON");
@@ -199,9 +214,17 @@ int DynamicsClientMain(int argc, char** argv) {
         }
         setup.scenario.mutable_pacing()->set_speedup(speedup);
       }
+      if (ui_port.empty() && (!ui_port_file.empty() || ui_hold)) {
+        throw std::invalid_argument("run: --ui-port-file and --ui-hold need --ui-port");
+      }
+      if (!ui_port.empty() && pacing.empty() && control_port.empty()) {
+        setup.scenario.mutable_pacing()->set_mode(v1::Pacing::REAL_TIME);
+      }
       auto connection = RenderConnection::Open(server, security);
       RunOptions run_options;
       run_options.lanes = lanes;
+      run_options.stop = InstallStopSignal(
+          "\nrun: stopping at the next step (outputs so far are kept; Ctrl-C again to quit now)\n");
       std::unique_ptr<ControlPort> control;
       if (!control_port.empty()) {
         ControlPortOptions control_options;
@@ -232,7 +255,46 @@ int DynamicsClientMain(int argc, char** argv) {
         throw std::invalid_argument(
             "run: --control-mode, --command-timeout and --control-port-file need --control-port");
       }
-      const RunSummary summary = RunMission(setup, *connection, out_dir, run_options);
+      std::unique_ptr<ConsoleSession> console;
+      std::unique_ptr<ControlHookChain> hooks;
+      if (!ui_port.empty()) {
+        const std::string ui_address = ConsolePortAddress(ui_port);
+        console = std::make_unique<ConsoleSession>(
+            setup, ConsoleSessionOptions{ui_address, ui_root, out_dir, !control_port.empty()});
+        const std::string host = ui_address.substr(0, ui_address.rfind(':'));
+        std::printf("console http://%s:%d/\n", host == "0.0.0.0" ? "127.0.0.1" : host.c_str(),
+                    console->server().port());
+        std::fflush(stdout);
+        if (!ui_port_file.empty()) {
+          std::FILE* file = std::fopen(ui_port_file.c_str(), "w");
+          if (file == nullptr) throw std::runtime_error(ui_port_file + ": cannot write");
+          std::fprintf(file, "%d\n", console->server().port());
+          std::fclose(file);
+        }
+        if (run_options.control != nullptr) {
+          hooks = std::make_unique<ControlHookChain>(
+              std::vector<ControlHook*>{run_options.control, &console->model()});
+          run_options.control = hooks.get();
+        } else {
+          run_options.control = &console->model();
+        }
+      }
+      RunSummary summary;
+      try {
+        summary = RunMission(setup, *connection, out_dir, run_options);
+      } catch (const RunInterrupted&) {
+        std::fprintf(stderr, "dynamics_client: run stopped by a signal; outputs in %s are "
+                             "incomplete\n", out_dir.c_str());
+        return 130;
+      }
+      if (console) {
+        console->server().Flush();
+        if (ui_hold) {
+          std::printf("console: run finished; serving until Ctrl-C\n");
+          std::fflush(stdout);
+          while (!run_options.stop->load()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+      }
       WriteSummaryJson(summary, (std::filesystem::path(out_dir) / "summary.json").string());
       WriteRunJson(setup, summary, (std::filesystem::path(out_dir) / "run.json").string());
       PrintSummary(setup, summary, *connection, out_dir);

@@ -7,20 +7,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dynamics_client/cmd/stop_signal.h"
 #include "dynamics_client/dataset/dataset_runner.h"
 
 namespace bathyray {
 namespace {
 
-std::atomic<bool> g_stop{false};
-
-extern "C" void OnStopSignal(int) {
-  if (g_stop.exchange(true)) _exit(130);  // the second Ctrl-C
-  static const char kMessage[] =
-      "\ndataset: stopping: samples in flight are dropped; run the same command again to resume "
-      "(Ctrl-C again to quit now)\n";
-  (void)!write(STDERR_FILENO, kMessage, sizeof(kMessage) - 1);
-}
+constexpr char kStopMessage[] =
+    "\ndataset: stopping: samples in flight are dropped; run the same command again to resume "
+    "(Ctrl-C again to quit now)\n";
 
 }  // namespace
 
@@ -56,15 +51,9 @@ int DatasetCommand::Run() {
   options.security.token_file = token_file_;
   if (command_->count("--seed") > 0) options.seed = seed_;
   options.concurrent_samples = concurrent_;
-  options.stop = &g_stop;
+  options.stop = InstallStopSignal(kStopMessage);
   options.progress = stderr;
   options.progress_terminal = isatty(STDERR_FILENO) != 0;
-  struct sigaction action {};
-  action.sa_handler = OnStopSignal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-
   const DatasetSummary s = RunDataset(options);
   std::printf("Bathyray dataset: %s\n", out_dir_.c_str());
   std::printf("  render    %s\n", s.render_description.c_str());

@@ -12,6 +12,8 @@
 // on the run side beyond the update messages they queue.
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -33,6 +35,9 @@ struct ControlVehicleInfo {
   double step_s = 0.01;
   double duration_s = 0.0;
   std::vector<std::string> sensors;  // internal, then rendered
+  // RunOptions::stop (Ctrl-C): a hook that blocks (lock-step, pause) returns once it is
+  // set, and the run then stops at the top of its next step. May be null.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 class ControlHook {
@@ -49,6 +54,9 @@ class ControlHook {
   virtual void ApplyCommands(double t_s, double dt_s, const VehicleState& state,
                              ActuatorCommands* commands) = 0;
   virtual void Finish(double t_s) = 0;
+  // Wall time spent paused inside BeforeCommands since the last call (a console's
+  // pause): a real-time run moves its schedule later by as much.
+  virtual std::chrono::steady_clock::duration TakePausedWall() { return {}; }
 };
 
 }  // namespace bathyray

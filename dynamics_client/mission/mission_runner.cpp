@@ -654,12 +654,13 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
     info.scenario = scenario.name();
     info.step_s = dt_s;
     info.duration_s = duration_s;
+    info.stop = options.stop;
     options.control->Start(info);
   }
   FaultSchedule faults(scenario.faults(), FaultTargets(setup));
   std::vector<FaultTransition> transitions;
 
-  const Pacer pacer(scenario.pacing());
+  Pacer pacer(scenario.pacing());
   summary.pacing = pacer.real_time() ? "real_time x" + FormatDouble(pacer.speedup()) : "offline";
   FrameStreamOptions stream_options;
   // Offline, the dynamics wait for room in the window; in real time they never wait,
@@ -710,6 +711,7 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
       vehicle->DrainFrames(&stream, pacer, /*wait=*/false, wait_for_rays, &summary);
       if (options.control != nullptr && vehicle == vehicles.front()) {
         options.control->BeforeCommands(t_s, step);
+        pacer.Postpone(options.control->TakePausedWall());
       }
       vehicle->UpdateCommands(t_s, dt_s);
       if (write_trajectory) vehicle->WriteTrajectoryRow(t_s);

@@ -26,6 +26,8 @@ class Pacer {
   // Whether a frame of simulated time t_s that arrived at `arrival` is late, with
   // deadline_s of simulated time allowed. Never late when OFFLINE.
   bool IsLate(double t_s, double deadline_s, Clock::time_point arrival) const;
+  // Moves the whole schedule later by `pause` (the run was paused that long).
+  void Postpone(Clock::duration pause) { start_ += pause; }
   // Simulated seconds by which the run is behind the wall clock at t_s (>= 0).
   double LagBehind(double t_s) const;
 

@@ -11,6 +11,7 @@
 #include "dynamics_client/guidance/mission_controller.h"
 #include "dynamics_client/import/import_run.h"
 #include "dynamics_client/mission/fault_schedule.h"
+#include "dynamics_client/mission/operating_area.h"
 #include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/sensors/internal/internal_sensor.h"
 #include "proto/message_file.h"
@@ -259,6 +260,11 @@ void ValidateRunSetup(const RunSetup& setup, const std::string& source) {
   if (!(pacing.frame_deadline_s() >= 0.0) || !std::isfinite(pacing.frame_deadline_s())) {
     os << "pacing.frame_deadline_s must be >= 0, got " << pacing.frame_deadline_s();
     Fail(source, os.str());
+  }
+  try {
+    ValidateOperatingAreas(s.areas(), "areas");
+  } catch (const std::invalid_argument& e) {
+    Fail(source, e.what());
   }
   if (setup.vehicles.empty()) Fail(source, "the run has no vehicle");
   for (size_t i = 0; i < setup.vehicles.size(); ++i) {

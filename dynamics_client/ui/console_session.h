@@ -1,0 +1,39 @@
+// A run's browser console (`dynamics_client run --ui-port`): the bathymetry map of the
+// run's scene, the ConsoleModel hooked onto the run and the ConsoleServer serving it.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "dynamics_client/mission/run_setup.h"
+#include "dynamics_client/ui/console_model.h"
+#include "dynamics_client/ui/console_server.h"
+
+namespace bathyray {
+
+// The bundled page of this build (CMake: BATHYRAY_CONSOLE_WWW_DIR).
+std::string DefaultConsoleWwwDir();
+
+struct ConsoleSessionOptions {
+  std::string address;   // --ui-port
+  std::string www_dir;   // --ui-root
+  std::string out_dir;   // the black box goes to OUT/console_log.csv
+  bool control_port = false;
+  int map_cells = 512;   // bathymetry image, longer side
+};
+
+class ConsoleSession {
+ public:
+  // Builds the scene's meshes once more (for the map) and starts serving. Throws what
+  // RasteriseSeabed, ConsoleModel and ConsoleServer throw.
+  ConsoleSession(const RunSetup& setup, const ConsoleSessionOptions& options);
+
+  ConsoleModel& model() { return *model_; }
+  ConsoleServer& server() { return *server_; }
+
+ private:
+  std::unique_ptr<ConsoleModel> model_;
+  std::unique_ptr<ConsoleServer> server_;
+};
+
+}  // namespace bathyray
