@@ -57,9 +57,6 @@ void ValidateOperatingAreas(const google::protobuf::RepeatedPtrField<v1::Operati
       }
       twice_area += Cross(v.north_m(), v.east_m(), w.north_m(), w.east_m());
     }
-    if (std::abs(twice_area) < 1e-9) {
-      throw std::invalid_argument(path + ".vertices: the polygon has zero area");
-    }
     for (int i = 0; i < n; ++i) {
       for (int j = i + 2; j < n; ++j) {
         if (i == 0 && j == n - 1) continue;  // neighbours through the closing edge
@@ -69,6 +66,9 @@ void ValidateOperatingAreas(const google::protobuf::RepeatedPtrField<v1::Operati
                                       std::to_string(j) + " cross");
         }
       }
+    }
+    if (std::abs(twice_area) < 1e-9) {
+      throw std::invalid_argument(path + ".vertices: the polygon has zero area");
     }
   }
 }
