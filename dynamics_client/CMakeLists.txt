@@ -15,7 +15,8 @@ add_custom_command(
   COMMAND ${BATHYRAY_NODE} ${BATHYRAY_CONSOLE_WEB}/build.mjs --out ${BATHYRAY_CONSOLE_WWW_DIR}
   WORKING_DIRECTORY ${BATHYRAY_CONSOLE_WEB}
   DEPENDS ${BATHYRAY_CONSOLE_WEB_SRCS} ${BATHYRAY_CONSOLE_WEB}/build.mjs
-          ${BATHYRAY_CONSOLE_WEB}/index.html ${BATHYRAY_CONSOLE_WEB}/package-lock.json
+          ${BATHYRAY_CONSOLE_WEB}/index.html ${BATHYRAY_CONSOLE_WEB}/console.css
+          ${BATHYRAY_CONSOLE_WEB}/package-lock.json
   COMMENT "console page (esbuild)"
   VERBATIM)
 add_custom_target(console_www ALL DEPENDS ${BATHYRAY_CONSOLE_WWW_DIR}/index.html)

@@ -23,6 +23,8 @@ PACKAGES=(
   libcoin-dev                         # VRML97 worlds of NEPTUNE (dynamics_client import)
   libassimp-dev                       # MilkShape .ms3d and other meshes of SubSim
   libpugixml-dev                      # SubSim XML files
+  libcivetweb-dev                     # browser console: HTTP + WebSocket (run --ui-port)
+  chromium curl                       # browser console tests (headless, tests/ui)
 )
 
 SUDO=""
@@ -33,12 +35,26 @@ for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
+# Node.js and npm bundle the console page (the machine's own, else Debian's).
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#PACKAGES[@]} packages already installed"
-  exit 0
+else
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update
+  $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
 fi
 
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update
-$SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+# The console's front-end packages, exactly as locked (from the npm registry; nothing
+# else is fetched): OpenLayers, uPlot, Bootstrap, esbuild (bundles them at build time)
+# and playwright-core (drives Debian's chromium in the tests; it downloads no browser).
+web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/dynamics_client/ui/web"
+if [ ! -f "$web/node_modules/.package-lock.json" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
+  echo "install-deps: npm ci in $web"
+  (cd "$web" && npm ci --no-audit --no-fund)
+else
+  echo "install-deps: console packages already installed"
+fi

@@ -82,3 +82,11 @@ add_test(NAME e2e.control_port
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/control_port.sh
           $<TARGET_FILE:dynamics_client> $<TARGET_FILE:example_controller> ${PROJECT_SOURCE_DIR})
 set_tests_properties(e2e.control_port PROPERTIES TIMEOUT 300)
+
+# The browser console in headless Chromium (tests/ui/console_test.mjs); screenshots
+# (desktop and phone) and the black box go to build/tests/artifacts/ui_console/.
+add_test(NAME e2e.ui_console
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/ui_console.sh
+          $<TARGET_FILE:dynamics_client> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/artifacts/ui_console)
+set_tests_properties(e2e.ui_console PROPERTIES TIMEOUT 300)

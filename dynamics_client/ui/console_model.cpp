@@ -35,7 +35,10 @@ using Clock = std::chrono::steady_clock;
 constexpr const char* kNavigationFields[] = {"x_m",     "y_m",     "z_m",     "roll_rad",
                                              "pitch_rad", "yaw_rad", "u_mps",   "v_mps",
                                              "w_mps",   "p_radps", "q_radps", "r_radps"};
+// Data is stale after this many periods, and at least kStaleMinS of simulation time (in
+// real time, rendered readings such as the DVL's arrive a few steps late).
 constexpr double kStalePeriods = 3.0;
+constexpr double kStaleMinS = 1.0;
 constexpr double kStateLogHoldoffS = 5.0;
 constexpr size_t kMaxTrackPoints = 20000;
 constexpr size_t kMaxCommentChars = 2000;
@@ -256,9 +259,11 @@ struct ConsoleModel::Impl {
     if (have_truth) *state.mutable_state() = truth;
     for (Slot& slot : slots) {
       if (slot.internal && slot.state != v1::INTERFACE_STATE_OFF && slot.period_s > 0.0 &&
-          t_s - slot.last_t_s > kStalePeriods * slot.period_s + 1e-9 && !finished) {
-        SetState(slot, v1::INTERFACE_STATE_WARNING, "no reading for " +
-                                                        std::to_string(t_s - slot.last_t_s) + " s");
+          t_s - slot.last_t_s > std::max(kStaleMinS, kStalePeriods * slot.period_s) + 1e-9 &&
+          !finished) {
+        char detail[64];
+        std::snprintf(detail, sizeof(detail), "no reading for %.2f s", t_s - slot.last_t_s);
+        SetState(slot, v1::INTERFACE_STATE_WARNING, detail);
       }
       if (slot.values.values_size() > 0) *state.add_values() = slot.values;
       v1::InterfaceStatus* status = state.add_interfaces();
@@ -706,7 +711,10 @@ void ConsoleModel::ApplyCommands(double t_s, double dt_s, const VehicleState& st
     autopilot = d.autopilot;
     d.have_pending_autopilot = false;
   }
-  d.applied_command_id = d.pending_command_id;
+  if (d.applied_command_id != d.pending_command_id) {
+    d.applied_command_id = d.pending_command_id;
+    d.next_state_wall = {};  // browsers see the command applied at once
+  }
   const Impl::Drive drive = d.drive;
   const bool aborted = d.aborted;
   lock.unlock();
@@ -969,12 +977,14 @@ std::string ConsoleModel::HandleCommand(std::string_view json, const std::string
       d.paused = true;
       d.cv.notify_all();
       d.applied_command_id = id;
+      d.next_state_wall = {};
       return {};
     case v1::ConsoleCommand::kResume:
       if (d.paused) d.Log("command", "resume" + from);
       d.paused = false;
       d.cv.notify_all();
       d.applied_command_id = id;
+      d.next_state_wall = {};
       return {};
     case v1::ConsoleCommand::kAbort:
       if (!d.aborted) d.Log("command", "abort: failsafe, thrusters 0 and fins 0 until the end" + from);
@@ -1039,6 +1049,7 @@ std::string ConsoleModel::HandleCommand(std::string_view json, const std::string
       }
       d.Log("comment", comment.text(), comment.entry_id());
       d.applied_command_id = id;
+      d.next_state_wall = {};
       return {};
     }
     case v1::ConsoleCommand::COMMAND_NOT_SET:

@@ -24,7 +24,8 @@
 //
 // Updates: the hook side queues them; TakeUpdates (the server's broadcaster) moves them
 // into the history a newcomer gets and returns them, so history + later updates is
-// exactly what every other browser saw. States are built at state_rate_hz of wall time.
+// exactly what every other browser saw. States are built at state_rate_hz of wall time,
+// and at once after a command is applied (so the operator sees it within a broadcast).
 // Coverage: per side-scan ping, the swath edges at horizontal range sqrt(R^2 - a^2)
 // abeam (R the last sample's slant range, a the altitude over the bathymetry map);
 // coverage_m2 adds the quadrilaterals between consecutive pings (overlap counted twice).

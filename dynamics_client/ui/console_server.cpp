@@ -18,7 +18,7 @@
 namespace bathyray {
 namespace {
 
-constexpr auto kBroadcastPeriod = std::chrono::milliseconds(50);
+constexpr auto kBroadcastPeriod = std::chrono::milliseconds(20);
 
 void SendBody(mg_connection* conn, int status, const char* mime, const std::string& body) {
   mg_printf(conn,

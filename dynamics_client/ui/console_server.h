@@ -11,7 +11,7 @@
 //   GET /api/log.csv         the black-box log
 //   WS  /ws                  updates (text, JSON) out; commands in
 //
-// A broadcaster thread takes the model's updates 20 times a second and writes them to
+// A broadcaster thread takes the model's updates 50 times a second and writes them to
 // every browser; a browser that connects gets the description and the history first,
 // under the same lock, so it misses and repeats nothing. Writes to one connection are
 // serialised with mg_lock_connection.

@@ -82,9 +82,10 @@ sensors:
       near_m: 0.2
       far_m: 30
       water_type: 1C
+      surface_irradiance: 0.1
       lamps:
-        - {position_body_m: {x: 0.6, y: -0.3, z: 0.1}, direction_body: {x: 0, y: 0, z: 1}, cone_half_angle_rad: 0.7, intensity: 200}
-        - {position_body_m: {x: 0.6, y: 0.3, z: 0.1}, direction_body: {x: 0, y: 0, z: 1}, cone_half_angle_rad: 0.7, intensity: 200}
+        - {position_body_m: {x: 0.6, y: -0.3, z: 0.1}, direction_body: {x: 0, y: 0, z: 1}, cone_half_angle_rad: 0.7, intensity: 40}
+        - {position_body_m: {x: 0.6, y: 0.3, z: 0.1}, direction_body: {x: 0, y: 0, z: 1}, cone_half_angle_rad: 0.7, intensity: 40}
       noise: {gaussian_stddev_dn: 2.0, vignetting: true}
       encoding: IMAGE_ENCODING_JPEG
 faults:
