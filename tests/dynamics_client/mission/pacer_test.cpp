@@ -36,5 +36,17 @@ TEST(PacerTest, SpeedupZeroMeansOne) {
   EXPECT_EQ(pacer.WallTimeOf(1.5), Pacer::Clock::time_point{} + milliseconds(1500));
 }
 
+TEST(PacerTest, PostponeMovesTheWholeScheduleByThePause) {
+  v1::Pacing pacing;
+  pacing.set_mode(v1::Pacing::REAL_TIME);
+  pacing.set_speedup(2.0);
+  Pacer pacer(pacing, Pacer::Clock::time_point{});
+  pacer.Postpone(milliseconds(300));
+  pacer.Postpone(milliseconds(200));
+  EXPECT_EQ(pacer.WallTimeOf(1.0), Pacer::Clock::time_point{} + milliseconds(1000));
+  EXPECT_FALSE(pacer.IsLate(1.0, 0.0, Pacer::Clock::time_point{} + milliseconds(999)));
+  EXPECT_TRUE(pacer.IsLate(1.0, 0.0, Pacer::Clock::time_point{} + milliseconds(1001)));
+}
+
 }  // namespace
 }  // namespace bathyray
