@@ -37,3 +37,10 @@ target_link_libraries(load_bench PRIVATE bathyray::render_server
   opencv_core benchmark::benchmark CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
   bathyray::warnings)
 add_dependencies(load_bench render_server)
+
+# The control port's latency and lock-step throughput against a bare gRPC echo and an
+# offline run, in one process run (README "Control latency bench").
+add_executable(control_latency_bench control_latency_bench.cpp)
+target_link_libraries(control_latency_bench PRIVATE bathyray::dynamics_client CLI11::CLI11
+  nlohmann_json::nlohmann_json Threads::Threads bathyray::warnings)
+target_compile_definitions(control_latency_bench PRIVATE BATHYRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -16,9 +17,8 @@
 #include <thread>
 
 #include "bathyray/v1/vehicle_service.grpc.pb.h"
-#include "dynamics_client/actuators/thruster.h"
-#include "dynamics_client/guidance/mission_controller.h"
-#include "proto/frames.h"
+#include "dynamics_client/control/control_messages.h"
+#include "dynamics_client/control/setpoint_pilot.h"
 
 namespace bathyray {
 namespace {
@@ -28,25 +28,12 @@ using Clock = std::chrono::steady_clock;
 // Real-time mode: updates a slow controller has not taken beyond this are dropped
 // (oldest first), so a stalled reader cannot grow the client's memory without bound.
 constexpr size_t kMaxQueuedUpdatesRealTime = 100000;
-// A leg this long along the commanded heading is "hold heading" for the LOS guidance.
-constexpr double kHeadingLegM = 10000.0;
+// A blocking wait on the run's thread looks at ControlVehicleInfo::stop this often.
+constexpr std::chrono::milliseconds kStopPollPeriod{50};
 
 int64_t SteadyNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
       .count();
-}
-
-std::vector<std::string> SplitColumns(std::string_view header) {
-  std::vector<std::string> columns;
-  size_t start = 0;
-  while (start <= header.size()) {
-    const size_t comma = header.find(',', start);
-    const size_t end = comma == std::string_view::npos ? header.size() : comma;
-    columns.emplace_back(header.substr(start, end - start));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return columns;
 }
 
 }  // namespace
@@ -103,8 +90,7 @@ struct ControlPort::Impl final : public v1::VehicleService::Service {
   uint64_t applied_id = 0;
   enum class Mode { kNone, kActuators, kAutopilot } mode = Mode::kNone;
   ActuatorCommands held;
-  std::optional<MissionController> autopilot;
-  v1::AutopilotSetpoint setpoint;
+  std::optional<SetpointPilot> autopilot;  // made in Start
 
   std::ofstream events;
   std::unique_ptr<grpc::Server> server;
@@ -146,28 +132,8 @@ struct ControlPort::Impl final : public v1::VehicleService::Service {
 
   // mu held. The error of a command, or empty.
   std::string CheckCommand(const v1::ControlMessage& message) const {
-    if (message.has_actuators()) {
-      for (const auto& [name, value] : message.actuators().thruster_command()) {
-        if (!thruster_index.contains(name)) {
-          return "actuators.thruster_command: no thruster '" + name + "'";
-        }
-        if (!std::isfinite(value)) return "actuators.thruster_command[" + name + "] not finite";
-      }
-      for (const auto& [name, value] : message.actuators().fin_angle_rad()) {
-        if (!fin_index.contains(name)) return "actuators.fin_angle_rad: no fin '" + name + "'";
-        if (!std::isfinite(value)) return "actuators.fin_angle_rad[" + name + "] not finite";
-      }
-    }
-    if (message.has_autopilot()) {
-      const v1::AutopilotSetpoint& s = message.autopilot();
-      if (!std::isfinite(s.depth_m()) || s.depth_m() < 0.0) {
-        return "autopilot.depth_m must be >= 0, got " + std::to_string(s.depth_m());
-      }
-      if (!std::isfinite(s.heading_rad())) return "autopilot.heading_rad not finite";
-      if (!std::isfinite(s.speed_mps()) || s.speed_mps() <= 0.0) {
-        return "autopilot.speed_mps must be > 0, got " + std::to_string(s.speed_mps());
-      }
-    }
+    if (message.has_actuators()) return CheckActuatorSetpoint(message.actuators(), *info.model);
+    if (message.has_autopilot()) return CheckAutopilotSetpoint(message.autopilot());
     return {};
   }
 
@@ -211,18 +177,9 @@ struct ControlPort::Impl final : public v1::VehicleService::Service {
       if (finished) return {grpc::StatusCode::UNAVAILABLE, "the run has ended"};
       connected = true;
       v1::Hello* h = hello.mutable_hello();
-      h->set_scenario(info.scenario);
-      h->set_vehicle(info.vehicle);
+      FillHello(info, h);
       h->set_mode(lock_step() ? "lock-step" : "real-time");
-      h->set_step_s(info.step_s);
-      h->set_duration_s(info.duration_s);
       h->set_command_timeout_s(options.command_timeout_s);
-      for (const ThrusterModel& thruster : info.model->thrusters) {
-        h->add_thrusters(thruster.name);
-        h->add_thruster_units(std::string(ThrusterCommandUnit(thruster)));
-      }
-      for (const FinModel& fin : info.model->fins) h->add_fins(fin.name);
-      for (const std::string& sensor : info.sensors) h->add_sensors(sensor);
       hello.set_command_id(applied_id);
       LogEvent(current_t_s, "connected", context->peer());
     }
@@ -288,29 +245,6 @@ struct ControlPort::Impl final : public v1::VehicleService::Service {
     return grpc::Status::OK;
   }
 
-  // Run thread: the set-point's mission controller (rebuilt when the set-point
-  // changes). Returns the error, or empty.
-  std::string SetAutopilot(const v1::AutopilotSetpoint& s, const VehicleState& state) {
-    if (autopilot && s.depth_m() == setpoint.depth_m() &&
-        s.heading_rad() == setpoint.heading_rad() && s.speed_mps() == setpoint.speed_mps()) {
-      return {};
-    }
-    v1::MissionSpec spec;
-    v1::WaypointMission* mission = spec.mutable_waypoints();
-    v1::Waypoint* waypoint = mission->add_waypoints();
-    waypoint->set_north_m(state.p_WB_W_m.x() + kHeadingLegM * std::cos(s.heading_rad()));
-    waypoint->set_east_m(state.p_WB_W_m.y() + kHeadingLegM * std::sin(s.heading_rad()));
-    waypoint->set_depth_m(s.depth_m());
-    mission->set_speed_mps(s.speed_mps());
-    try {
-      autopilot.emplace(spec, *info.model, "autopilot", info.water_density_kgpm3);
-    } catch (const std::exception& e) {
-      autopilot.reset();
-      return e.what();
-    }
-    setpoint = s;
-    return {};
-  }
 };
 
 ControlPort::ControlPort(const ControlPortOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -365,6 +299,7 @@ void ControlPort::Start(const ControlVehicleInfo& info) {
   }
   impl_->held.thruster.assign(info.model->thrusters.size(), 0.0);
   impl_->held.fin_angle_rad.assign(info.model->fins.size(), 0.0);
+  impl_->autopilot.emplace(*info.model, info.water_density_kgpm3);
   impl_->started = true;
   impl_->cv.notify_all();
 }
@@ -380,7 +315,7 @@ void ControlPort::OnReading(const std::string& sensor, std::string_view csv_head
   reading->set_t_s(row.empty() ? impl_->current_t_s : row[0]);
   reading->set_valid(valid);
   if (impl_->sensor_columns.find(sensor) == impl_->sensor_columns.end()) {
-    impl_->sensor_columns[sensor] = SplitColumns(csv_header);
+    impl_->sensor_columns[sensor] = SplitCsvColumns(csv_header);
   }
   reading->mutable_values()->Reserve(static_cast<int>(row.size()));
   for (double value : row) reading->add_values(value);
@@ -414,7 +349,13 @@ void ControlPort::BeforeCommands(double t_s, uint64_t step) {
     update.mutable_step_ready()->set_t_s(t_s);
     update.mutable_step_ready()->set_step(step);
     impl_->Push(std::move(update));
-    impl_->cv.wait(lock, [&] { return impl_->budget > 0; });
+    // Woken by a grant, or every kStopPollPeriod to look at the stop flag (Ctrl-C):
+    // then the step goes ahead ungranted and the run stops at the top of the next one.
+    const std::atomic<bool>* stop = impl_->info.stop;
+    while (impl_->budget == 0) {
+      if (stop != nullptr && stop->load(std::memory_order_relaxed)) return;
+      impl_->cv.wait_for(lock, kStopPollPeriod, [&] { return impl_->budget > 0; });
+    }
   }
   --impl_->budget;
 }
@@ -460,7 +401,7 @@ void ControlPort::ApplyCommands(double t_s, double dt_s, const VehicleState& sta
         d.held.fin_angle_rad[d.fin_index.at(name)] = value;
       }
     } else {
-      const std::string error = d.SetAutopilot(fresh->autopilot(), state);
+      const std::string error = d.autopilot->Set(fresh->autopilot(), state);
       d.mode = error.empty() ? Impl::Mode::kAutopilot : Impl::Mode::kNone;
       if (!error.empty()) {
         std::lock_guard lock(d.mu);
@@ -479,21 +420,12 @@ void ControlPort::ApplyCommands(double t_s, double dt_s, const VehicleState& sta
   if (!off && d.mode == Impl::Mode::kActuators) {
     commands->thruster = d.held.thruster;
     commands->fin_angle_rad = d.held.fin_angle_rad;
-  } else if (!off && d.mode == Impl::Mode::kAutopilot && d.autopilot) {
-    d.autopilot->Update(t_s, dt_s, state, std::numeric_limits<double>::quiet_NaN(), commands);
+  } else if (!off && d.mode == Impl::Mode::kAutopilot && d.autopilot->active()) {
+    d.autopilot->Update(t_s, dt_s, state, commands);
   }
 
   v1::VehicleUpdate update;
-  v1::TrueState* truth = update.mutable_state();
-  truth->set_t_s(t_s);
-  truth->set_x_m(state.p_WB_W_m.x());
-  truth->set_y_m(state.p_WB_W_m.y());
-  truth->set_z_m(state.p_WB_W_m.z());
-  const RollPitchYaw rpy = RollPitchYawFromQuaternion(state.q_WB);
-  truth->set_roll_rad(rpy.roll_rad);
-  truth->set_pitch_rad(rpy.pitch_rad);
-  truth->set_yaw_rad(rpy.yaw_rad);
-  for (int i = 0; i < 6; ++i) truth->add_nu_b(state.nu_B(i));
+  FillTrueState(t_s, state, update.mutable_state());
   std::lock_guard lock(d.mu);
   update.set_command_id(d.applied_id);
   if (d.connected || d.lock_step()) d.Push(std::move(update));

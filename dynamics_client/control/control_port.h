@@ -22,8 +22,9 @@
 //    (ControlMessage.advance_steps); with none granted the run waits at step k, after
 //    the sensors of t_k were sent and a StepReady was queued, for as long as it takes
 //    (forever without a controller; a controller that disconnects may reconnect, and
-//    gets the updates queued meanwhile). Updates are queued while no controller is
-//    connected.
+//    gets the updates queued meanwhile), or until ControlVehicleInfo::stop is set
+//    (looked at every 50 ms; the step then goes ahead ungranted and the run stops at
+//    the top of the next one). Updates are queued while no controller is connected.
 //  - One controller at a time; a second Control call gets RESOURCE_EXHAUSTED.
 //  - Events are also appended to events_csv_path (t_s,kind,message) and printed to
 //    stderr.

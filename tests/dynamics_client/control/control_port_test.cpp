@@ -1,17 +1,22 @@
 // The control port (dynamics_client/control/control_port.h) through its real gRPC
 // service over the in-process channel: commands by name are applied and held, the
 // failsafe engages exactly when the documented simulation-time timeout is exceeded in
-// lock-step, a second controller is refused, bad commands are rejected, and two
-// lock-step runs driven by the same deterministic controller write identical files.
+// lock-step, a second controller is refused, bad commands are rejected, two
+// lock-step runs driven by the same deterministic controller write identical files, and
+// a lock-step run waiting for a controller that never comes stops when asked (Ctrl-C).
 #include "dynamics_client/control/control_port.h"
 
 #include <gtest/gtest.h>
 #include <grpcpp/grpcpp.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -444,6 +449,75 @@ TEST(ControlPort, StreamsEveryReadingFrameAndStateOfTheRun) {
     }
   }
   EXPECT_GE(with_payload, 4u);
+}
+
+// Lock-step with no controller waits for a grant that never comes; setting
+// RunOptions::stop must end that wait: the step goes ahead ungranted and the run
+// throws RunInterrupted at the top of the next one, so trajectory.csv holds t = 0 only.
+// A watchdog grants steps if the run still waits long after the stop, so a broken wait
+// fails this test (watchdog_fired) instead of hanging it.
+TEST(ControlPort, LockStepWithoutAControllerStopsWhenAsked) {
+  RunSetup setup =
+      LoadScenarioRun(std::string(BATHYRAY_SOURCE_DIR) + "/tests/e2e/control_port_remus.yaml");
+  setup.scenario.set_duration_s(2.0);
+  const std::string out = ::testing::TempDir() + "control_port_stop";
+  std::filesystem::remove_all(out);
+  ControlPortOptions options;
+  options.mode = ControlMode::kLockStep;
+  ControlPort port(options);
+  std::atomic<bool> stop{false};
+  std::mutex mu;
+  std::condition_variable cv;
+  bool run_returned = false;
+  bool watchdog_fired = false;
+  std::thread stopper([&stop] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    stop.store(true);
+  });
+  std::thread watchdog([&] {
+    std::unique_lock lock(mu);
+    if (cv.wait_for(lock, std::chrono::seconds(30), [&] { return run_returned; })) return;
+    watchdog_fired = true;
+    lock.unlock();
+    auto stub = v1::VehicleService::NewStub(port.InProcessChannel());
+    grpc::ClientContext context;
+    auto stream = stub->Control(&context);
+    v1::VehicleUpdate hello;
+    v1::ControlMessage grant;
+    grant.set_advance_steps(1000);
+    if (stream->Read(&hello)) (void)stream->Write(grant);
+    lock.lock();
+    cv.wait(lock, [&] { return run_returned; });
+    context.TryCancel();
+    (void)stream->Finish();
+  });
+  auto connection = RenderConnection::Open("");
+  RunOptions run_options;
+  run_options.control = &port;
+  run_options.stop = &stop;
+  bool interrupted = false;
+  try {
+    RunMission(setup, *connection, out, run_options);
+  } catch (const RunInterrupted&) {
+    interrupted = true;
+  }
+  {
+    std::lock_guard lock(mu);
+    run_returned = true;
+  }
+  cv.notify_all();
+  stopper.join();
+  watchdog.join();
+  EXPECT_TRUE(interrupted);
+  EXPECT_FALSE(watchdog_fired) << "the lock-step wait ignored the stop flag for 30 s";
+  std::ifstream csv(out + "/trajectory.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t_s,x_m,", 0), 0u) << header;
+  std::vector<std::string> rows;
+  while (std::getline(csv, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].rfind("0,", 0), 0u) << rows[0];
 }
 
 }  // namespace
