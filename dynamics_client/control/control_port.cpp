@@ -18,6 +18,7 @@
 
 #include "bathyray/v1/vehicle_service.grpc.pb.h"
 #include "dynamics_client/control/control_messages.h"
+#include "dynamics_client/control/listen_address.h"
 #include "dynamics_client/control/setpoint_pilot.h"
 
 namespace bathyray {
@@ -39,22 +40,7 @@ int64_t SteadyNs() {
 }  // namespace
 
 std::string ControlPortAddress(const std::string& value) {
-  if (value.empty()) throw std::invalid_argument("--control-port: empty value");
-  const size_t colon = value.rfind(':');
-  const std::string host = colon == std::string::npos ? "127.0.0.1" : value.substr(0, colon);
-  const std::string port = colon == std::string::npos ? value : value.substr(colon + 1);
-  size_t used = 0;
-  long number = -1;
-  try {
-    number = std::stol(port, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != port.size() || number < 0 || number > 65535 || host.empty()) {
-    throw std::invalid_argument("--control-port: expected PORT or HOST:PORT with PORT in "
-                                "0..65535, got '" + value + "'");
-  }
-  return host + ":" + port;
+  return ListenAddress(value, "--control-port");
 }
 
 struct ControlPort::Impl final : public v1::VehicleService::Service {
