@@ -151,8 +151,12 @@ struct ConsoleModel::Impl {
   double coverage_m2 = 0.0;
   double next_track_s = 0.0;
   bool area_broken = false;
-  std::string area_detail;
+  std::string area_which;   // the areas broken now (BreaksOperatingAreas), reused
+  std::string area_detail;  // "outside the operating areas: NAMES", set on a change
   std::vector<FaultTransition> transitions;
+  bool faults_counted = false;  // faults_active/detail are recounted at each transition
+  int faults_active = 0;
+  std::string faults_detail;
 
   // Commands (received under mu; applied by the run thread).
   enum class Drive { kMission, kHold, kActuators, kAutopilot } drive = Drive::kMission;
@@ -226,9 +230,10 @@ struct ConsoleModel::Impl {
   bool LogEntryExists(uint32_t id) const { return id >= 1 && id <= log.size() + CountPendingLogs(); }
 
   // Sets an interface's state; logs changes into or out of WARNING/ERROR.
-  void SetState(Slot& slot, v1::InterfaceState state, const std::string& detail) {
+  // No allocation when nothing changed (it runs every step).
+  void SetState(Slot& slot, v1::InterfaceState state, std::string_view detail) {
     slot.state = state;
-    slot.detail = detail;
+    if (slot.detail != detail) slot.detail.assign(detail);
     if (state == slot.logged_state || state == v1::INTERFACE_STATE_OFF) return;
     const bool noteworthy = state != v1::INTERFACE_STATE_OK ||
                             slot.logged_state != v1::INTERFACE_STATE_OFF;
@@ -239,7 +244,8 @@ struct ConsoleModel::Impl {
     if (t_s - slot.logged_t_s < kStateLogHoldoffS && state != v1::INTERFACE_STATE_ERROR) return;
     slot.logged_state = state;
     slot.logged_t_s = t_s;
-    Log("event", slot.info->name() + ": " + StateName(state) + (detail.empty() ? "" : ": " + detail));
+    Log("event", slot.info->name() + ": " + StateName(state) +
+                     (detail.empty() ? std::string() : ": " + std::string(detail)));
   }
 
   void BumpDescription() {
@@ -286,23 +292,22 @@ struct ConsoleModel::Impl {
     slot.values.add_values(coverage_m2);
     slot.values.add_values(std::max(0.0, description.vehicle().duration_s() - t_s));
     v1::InterfaceState state = v1::INTERFACE_STATE_OK;
-    std::string detail = "mission";
+    std::string_view detail = finished ? "finished" : "mission";
     if (aborted) {
       state = v1::INTERFACE_STATE_ERROR;
       detail = "aborted: failsafe";
     } else if (area_broken) {
       state = v1::INTERFACE_STATE_ERROR;
-      detail = "outside the operating areas: " + area_detail;
+      detail = area_detail;  // "outside the operating areas: NAMES"
     } else if (paused) {
       state = v1::INTERFACE_STATE_WARNING;
       detail = "paused";
     } else if (drive != Drive::kMission) {
       state = v1::INTERFACE_STATE_WARNING;
       detail = "operator driving";
-    } else if (options.control_port) {
+    } else if (options.control_port && !finished) {
       detail = "control port";
     }
-    if (finished) detail += " (finished)";
     SetState(slot, state, detail);
   }
 
@@ -787,14 +792,13 @@ void ConsoleModel::ApplyCommands(double t_s, double dt_s, const VehicleState& st
                aborted ? "failsafe" : drive != Impl::Drive::kMission ? "operator driving" : "");
   }
   // Operating areas.
-  std::string which;
-  const bool broken = BreaksOperatingAreas(d.setup.scenario.areas(), d.truth.x_m(), d.truth.y_m(), &which);
+  const bool broken =
+      BreaksOperatingAreas(d.setup.scenario.areas(), d.truth.x_m(), d.truth.y_m(), &d.area_which);
   if (broken != d.area_broken) {
-    d.Log("event", broken ? "vehicle outside the operating areas: " + which
-                          : "vehicle back inside the operating areas");
+    d.area_detail = "outside the operating areas: " + d.area_which;
+    d.Log("event", broken ? "vehicle " + d.area_detail : "vehicle back inside the operating areas");
   }
   d.area_broken = broken;
-  d.area_detail = which;
   // Faults of this vehicle (and render server loss).
   if (!d.faults.empty()) {
     d.faults.Step(t_s, &d.transitions);
@@ -804,23 +808,27 @@ void ConsoleModel::ApplyCommands(double t_s, double dt_s, const VehicleState& st
                          fault.description);
     }
   }
-  int active = 0;
-  std::string detail;
-  for (size_t i = 0; i < d.faults.faults().size(); ++i) {
-    const ResolvedFault& fault = d.faults.faults()[i];
-    if ((fault.kind == FaultKind::kRenderServerLoss || fault.vehicle_index == 0) &&
-        d.faults.IsActive(i, t_s)) {
-      ++active;
-      if (!detail.empty()) detail += "; ";
-      detail += fault.description;
+  if (!d.transitions.empty() || !d.faults_counted) {
+    d.faults_counted = true;
+    d.faults_active = 0;
+    d.faults_detail.clear();
+    for (size_t i = 0; i < d.faults.faults().size(); ++i) {
+      const ResolvedFault& fault = d.faults.faults()[i];
+      if ((fault.kind == FaultKind::kRenderServerLoss || fault.vehicle_index == 0) &&
+          d.faults.IsActive(i, t_s)) {
+        ++d.faults_active;
+        if (!d.faults_detail.empty()) d.faults_detail += "; ";
+        d.faults_detail += fault.description;
+      }
     }
   }
   Impl::Slot& faults = d.slots[d.faults_slot];
   faults.values.set_t_s(t_s);
   faults.values.set_valid(true);
   faults.values.clear_values();
-  faults.values.add_values(active);
-  d.SetState(faults, active > 0 ? v1::INTERFACE_STATE_ERROR : v1::INTERFACE_STATE_OK, detail);
+  faults.values.add_values(d.faults_active);
+  d.SetState(faults, d.faults_active > 0 ? v1::INTERFACE_STATE_ERROR : v1::INTERFACE_STATE_OK,
+             d.faults_detail);
   d.MissionValues();
 }
 
