@@ -54,6 +54,10 @@ class ControlHook {
   virtual void ApplyCommands(double t_s, double dt_s, const VehicleState& state,
                              ActuatorCommands* commands) = 0;
   virtual void Finish(double t_s) = 0;
+  // Every other vehicle of the run, once per step after its commands are chosen (the
+  // console draws the fleet); the hook drives none of them.
+  virtual void OnFleetState(const std::string& /*vehicle*/, double /*t_s*/,
+                            const VehicleState& /*state*/) {}
   // Wall time spent paused inside BeforeCommands since the last call (a console's
   // pause): a real-time run moves its schedule later by as much.
   virtual std::chrono::steady_clock::duration TakePausedWall() { return {}; }

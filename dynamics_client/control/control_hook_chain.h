@@ -31,6 +31,9 @@ class ControlHookChain final : public ControlHook {
                      ActuatorCommands* commands) override {
     for (ControlHook* hook : hooks_) hook->ApplyCommands(t_s, dt_s, state, commands);
   }
+  void OnFleetState(const std::string& vehicle, double t_s, const VehicleState& state) override {
+    for (ControlHook* hook : hooks_) hook->OnFleetState(vehicle, t_s, state);
+  }
   void Finish(double t_s) override {
     for (ControlHook* hook : hooks_) hook->Finish(t_s);
   }

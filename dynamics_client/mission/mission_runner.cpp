@@ -196,6 +196,9 @@ class VehicleRunner {
   }
 
   // What the control port tells its controller about this vehicle.
+  const std::string& name() const { return setup_.name; }
+  const VehicleState& state() const { return plant_.state(); }
+
   ControlVehicleInfo ControlInfo() const {
     ControlVehicleInfo info;
     info.vehicle = model_.name;
@@ -714,6 +717,9 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
         pacer.Postpone(options.control->TakePausedWall());
       }
       vehicle->UpdateCommands(t_s, dt_s);
+      if (options.control != nullptr && vehicle != vehicles.front()) {
+        options.control->OnFleetState(vehicle->name(), t_s, vehicle->state());
+      }
       if (write_trajectory) vehicle->WriteTrajectoryRow(t_s);
     }
     if (step == steps) break;

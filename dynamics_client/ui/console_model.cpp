@@ -143,6 +143,15 @@ struct ConsoleModel::Impl {
   std::map<std::string, size_t> slot_index;
   size_t navigation = 0, thrusters = 0, fins = 0, mission = 0, faults_slot = 0;
 
+  // The run's other vehicles: watched only.
+  struct FleetSlot {
+    std::string name;
+    v1::TrueState truth;
+    bool have_truth = false;
+    double next_track_s = 0.0;
+  };
+  std::vector<FleetSlot> fleet;
+
   // Live.
   double t_s = 0.0;
   v1::TrueState truth;
@@ -276,6 +285,12 @@ struct ConsoleModel::Impl {
       status->set_name(slot.info->name());
       status->set_state(slot.state);
       status->set_detail(slot.detail);
+    }
+    for (const FleetSlot& other : fleet) {
+      if (!other.have_truth) continue;
+      v1::FleetVehicle* vehicle = state.add_fleet();
+      vehicle->set_name(other.name);
+      *vehicle->mutable_state() = other.truth;
     }
     state.set_last_command_id(applied_command_id);
     state.set_coverage_m2(coverage_m2);
@@ -483,6 +498,10 @@ ConsoleModel::ConsoleModel(const RunSetup& setup, BathymetryMap map, ConsoleMode
   *console_map->mutable_areas() = setup.scenario.areas();
   d.map = std::move(map);
   d.description.set_control_port(options.control_port);
+  for (size_t i = 1; i < setup.vehicles.size(); ++i) {
+    d.description.add_fleet(setup.vehicles[i].name);
+    d.fleet.push_back({setup.vehicles[i].name, {}, false, 0.0});
+  }
   const v1::Pacing& pacing = setup.scenario.pacing();
   d.description.set_speedup(pacing.speedup() > 0.0 ? pacing.speedup() : 1.0);
   if (!options.log_csv_path.empty()) {
@@ -830,6 +849,28 @@ void ConsoleModel::ApplyCommands(double t_s, double dt_s, const VehicleState& st
   d.SetState(faults, d.faults_active > 0 ? v1::INTERFACE_STATE_ERROR : v1::INTERFACE_STATE_OK,
              d.faults_detail);
   d.MissionValues();
+}
+
+void ConsoleModel::OnFleetState(const std::string& vehicle, double t_s, const VehicleState& state) {
+  Impl& d = *impl_;
+  std::lock_guard lock(d.mu);
+  for (Impl::FleetSlot& other : d.fleet) {
+    if (other.name != vehicle) continue;
+    FillTrueState(t_s, state, &other.truth);
+    other.have_truth = true;
+    if (t_s + 1e-9 >= other.next_track_s) {
+      other.next_track_s = t_s + d.options.track_period_s;
+      v1::ConsoleUpdate update;
+      v1::TrackPoint* point = update.mutable_track();
+      point->set_t_s(t_s);
+      point->set_north_m(other.truth.x_m());
+      point->set_east_m(other.truth.y_m());
+      point->set_depth_m(other.truth.z_m());
+      point->set_vehicle(vehicle);
+      d.pending.push_back(std::move(update));
+    }
+    return;
+  }
 }
 
 void ConsoleModel::Finish(double t_s) {

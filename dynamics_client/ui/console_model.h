@@ -14,6 +14,9 @@
 // fault, an abort or a broken operating area. Changes to and from ERROR/WARNING are logged
 // (at most one entry per interface per 5 s of simulation time).
 //
+// Fleet: the run's other vehicles (ConsoleDescription.fleet) are watched, not commanded:
+// their true states ride in every ConsoleState and their track points carry their name.
+//
 // Driving: "mission" (the scenario's commands or mission, or a control port's
 // commands: "controller"), "console" (take_control holds the commands of that step;
 // actuators set commands by name; autopilot flies depth/heading/speed with
@@ -93,6 +96,7 @@ class ConsoleModel final : public ControlHook {
   void ApplyCommands(double t_s, double dt_s, const VehicleState& state,
                      ActuatorCommands* commands) override;
   void Finish(double t_s) override;
+  void OnFleetState(const std::string& vehicle, double t_s, const VehicleState& state) override;
   std::chrono::steady_clock::duration TakePausedWall() override;
 
   struct Impl;

@@ -292,5 +292,40 @@ TEST_F(ConsoleModelTest, SideScanCoverageIsTheAnalyticSwath) {
   EXPECT_EQ(waterfall["rows"].get<std::string>().size(), 4 * ((400 + 2) / 3));
 }
 
+TEST_F(ConsoleModelTest, FleetVehiclesAreWatchedWithTheirTracks) {
+  RunSetup two = setup_;
+  two.vehicles.push_back(two.vehicles.front());
+  two.vehicles.back().name = "buddy";
+  ConsoleModel console(two, FlatMap(), ConsoleModelOptions{});
+  ControlVehicleInfo info;
+  info.vehicle = model_.name;
+  info.model = &model_;
+  info.duration_s = 10.0;
+  console.Start(info);
+  EXPECT_EQ(json::parse(console.DescriptionJson())["description"]["fleet"], json::array({"buddy"}));
+  VehicleState buddy = state_;
+  for (int k = 0; k < 120; ++k) {
+    buddy.p_WB_W_m.y() = 100.0 + 0.01 * k;
+    console.OnFleetState("buddy", k * 0.01, buddy);
+    console.OnFleetState("nobody", k * 0.01, buddy);  // not in the run: ignored
+  }
+  std::vector<std::string> texts;
+  console.TakeUpdates(&texts);
+  std::vector<double> track_east;
+  json fleet;
+  for (const std::string& text : texts) {
+    const json u = json::parse(text);
+    if (u.contains("track")) {
+      EXPECT_EQ(u["track"]["vehicle"], "buddy");
+      track_east.push_back(u["track"]["east_m"].get<double>());
+    }
+    if (u.contains("state")) fleet = u["state"]["fleet"];
+  }
+  EXPECT_EQ(track_east, (std::vector<double>{100.0, 100.5, 101.0}));  // every 0.5 s
+  ASSERT_EQ(fleet.size(), 1u);
+  EXPECT_EQ(fleet[0]["name"], "buddy");
+  EXPECT_DOUBLE_EQ(fleet[0]["state"]["y_m"].get<double>(), 101.19);
+}
+
 }  // namespace
 }  // namespace bathyray

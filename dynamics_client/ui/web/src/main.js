@@ -173,6 +173,7 @@ function onState(state, live) {
   indicators.update(state);
   graph.markDirty();
   map.setVehicle(state.state);
+  map.setFleet(state.fleet);
   controls.onState(state);
   const applied = state.last_command_id || 0;
   if (live && pending.has(applied)) {

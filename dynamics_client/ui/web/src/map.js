@@ -2,8 +2,9 @@
 // map y = north_m (metres). Layers, bottom to top: the bathymetry image
 // (/api/bathymetry.png over [east_min, north_min, east_max, north_max]), operating areas
 // (allowed: green outline, forbidden: red fill), side-scan coverage (translucent quads
-// between consecutive swath edges), the planned path, the track and the vehicle marker
-// rotated by yaw (clockwise from north, as OpenLayers rotates).
+// between consecutive swath edges), the planned path, the fleet (the run's other vehicles:
+// blue tracks and named white markers), the track and the vehicle marker rotated by yaw
+// (clockwise from north, as OpenLayers rotates).
 import OlMap from 'ol/Map.js';
 import View from 'ol/View.js';
 import Feature from 'ol/Feature.js';
@@ -15,7 +16,7 @@ import Projection from 'ol/proj/Projection.js';
 import LineString from 'ol/geom/LineString.js';
 import Point from 'ol/geom/Point.js';
 import Polygon from 'ol/geom/Polygon.js';
-import { Circle as CircleStyle, Fill, RegularShape, Stroke, Style } from 'ol/style.js';
+import { Circle as CircleStyle, Fill, RegularShape, Stroke, Style, Text } from 'ol/style.js';
 import { defaults as defaultControls } from 'ol/control/defaults.js';
 import ScaleLine from 'ol/control/ScaleLine.js';
 import { formatNumber } from './units.js';
@@ -63,6 +64,9 @@ export class ConsoleMap {
       features: [new Feature(this.trackLine), new Feature(this.liveLine)],
     });
     this.imageLayer = new ImageLayer();
+    // name -> { line, point, style }: the run's other vehicles.
+    this.fleet = new Map();
+    this.fleetSource = new VectorSource();
 
     this.projection = new Projection({ code: 'bathyray-ned', units: 'm', extent: [-1000, -1000, 1000, 1000] });
     this.map = new OlMap({
@@ -86,6 +90,7 @@ export class ConsoleMap {
             ? new Style({ image: new CircleStyle({ radius: 4, fill: new Fill({ color: '#fff' }), stroke: new Stroke({ color: '#6f42c1', width: 2 }) }) })
             : new Style({ stroke: new Stroke({ color: '#6f42c1', width: 2, lineDash: [6, 4] }) })),
         }),
+        new VectorLayer({ source: this.fleetSource }),
         new VectorLayer({
           source: trackSource,
           style: new Style({ stroke: new Stroke({ color: '#fd7e14', width: 2.5 }) }),
@@ -145,8 +150,46 @@ export class ConsoleMap {
     max.textContent = `${formatNumber(m.depth_max_m || 0)} m`;
   }
 
+  fleetVehicle(name) {
+    let vehicle = this.fleet.get(name);
+    if (!vehicle) {
+      const line = new LineString([]);
+      const point = new Point([0, 0]);
+      const style = new Style({
+        image: new RegularShape({
+          points: 3, radius: 7, rotateWithView: true,
+          fill: new Fill({ color: '#fff' }), stroke: new Stroke({ color: '#0d6efd', width: 1.5 }),
+        }),
+        text: new Text({ text: name, offsetY: -14, font: '11px sans-serif',
+          fill: new Fill({ color: '#fff' }), stroke: new Stroke({ color: '#000', width: 2 }) }),
+      });
+      const lineFeature = new Feature(line);
+      lineFeature.setStyle(new Style({ stroke: new Stroke({ color: '#6ea8fe', width: 2 }) }));
+      const marker = new Feature(point);
+      marker.setStyle(style);
+      this.fleetSource.addFeatures([lineFeature, marker]);
+      vehicle = { line, point, style, placed: false };
+      this.fleet.set(name, vehicle);
+    }
+    return vehicle;
+  }
+
+  // The other vehicles' true states (ConsoleState.fleet).
+  setFleet(fleet) {
+    for (const other of fleet || []) {
+      const vehicle = this.fleetVehicle(other.name || '');
+      const s = other.state || {};
+      vehicle.point.setCoordinates([s.y_m || 0, s.x_m || 0]);
+      vehicle.style.getImage().setRotation(s.yaw_rad || 0);
+      vehicle.point.changed();
+    }
+  }
+
   clearDynamic() {
     this.coverage.clear();
+    for (const vehicle of this.fleet.values()) {
+      vehicle.line.setCoordinates([]);
+    }
     this.trackLine.setCoordinates([]);
     this.liveLine.setCoordinates([]);
     this.lastCoverage = null;
@@ -155,14 +198,26 @@ export class ConsoleMap {
 
   setHistory(history) {
     this.clearDynamic();
-    this.trackLine.setCoordinates((history.track || []).map(xy));
-    this.trackCount = this.trackLine.getCoordinates().length;
+    const own = [];
+    for (const point of history.track || []) {
+      if (point.vehicle) {
+        this.fleetVehicle(point.vehicle).line.appendCoordinate(xy(point));
+      } else {
+        own.push(xy(point));
+      }
+    }
+    this.trackLine.setCoordinates(own);
+    this.trackCount = own.length;
     for (const segment of history.coverage || []) {
       this.addCoverage(segment);
     }
   }
 
   addTrack(point) {
+    if (point.vehicle) {
+      this.fleetVehicle(point.vehicle).line.appendCoordinate(xy(point));
+      return;
+    }
     this.trackLine.appendCoordinate(xy(point));
     this.trackCount += 1;
     this.liveLine.setCoordinates([]);
