@@ -54,7 +54,9 @@ fi
 web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/dynamics_client/ui/web"
 if [ ! -f "$web/node_modules/.package-lock.json" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
   echo "install-deps: npm ci in $web"
-  (cd "$web" && npm ci --no-audit --no-fund)
+  # --ignore-scripts: no package runs code at install (esbuild finds its binary in
+  # @esbuild/linux-x64 without its postinstall).
+  (cd "$web" && npm ci --ignore-scripts --no-audit --no-fund)
 else
   echo "install-deps: console packages already installed"
 fi
