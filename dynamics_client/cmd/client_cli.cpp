@@ -3,10 +3,10 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <thread>
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 
@@ -73,6 +73,14 @@ void PrintSummary(const RunSetup& setup, const RunSummary& s, const RenderConnec
   }
   if (!s.first_error.empty()) std::printf("  error     %s\n", s.first_error.c_str());
   std::printf("  output    %s/{run.json,summary.json,trajectory.csv,sensors/}\n", out_dir.c_str());
+}
+
+// --control-port-file, --ui-port-file: the bound port number, for scripts.
+void WritePortFile(const std::string& path, int port) {
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr) throw std::runtime_error(path + ": cannot write");
+  std::fprintf(file, "%d\n", port);
+  std::fclose(file);
 }
 
 }  // namespace
@@ -243,12 +251,7 @@ int DynamicsClientMain(int argc, char** argv) {
         control = std::make_unique<ControlPort>(control_options);
         std::printf("control port %d (%s)\n", control->port(), control_mode.c_str());
         std::fflush(stdout);
-        if (!control_port_file.empty()) {
-          std::FILE* file = std::fopen(control_port_file.c_str(), "w");
-          if (file == nullptr) throw std::runtime_error(control_port_file + ": cannot write");
-          std::fprintf(file, "%d\n", control->port());
-          std::fclose(file);
-        }
+        if (!control_port_file.empty()) WritePortFile(control_port_file, control->port());
         run_options.control = control.get();
       } else if (!control_port_file.empty() || command_timeout_s != 1.0 ||
                  control_mode != "real-time") {
@@ -265,12 +268,7 @@ int DynamicsClientMain(int argc, char** argv) {
         std::printf("console http://%s:%d/\n", host == "0.0.0.0" ? "127.0.0.1" : host.c_str(),
                     console->server().port());
         std::fflush(stdout);
-        if (!ui_port_file.empty()) {
-          std::FILE* file = std::fopen(ui_port_file.c_str(), "w");
-          if (file == nullptr) throw std::runtime_error(ui_port_file + ": cannot write");
-          std::fprintf(file, "%d\n", console->server().port());
-          std::fclose(file);
-        }
+        if (!ui_port_file.empty()) WritePortFile(ui_port_file, console->server().port());
         if (run_options.control != nullptr) {
           hooks = std::make_unique<ControlHookChain>(
               std::vector<ControlHook*>{run_options.control, &console->model()});
@@ -287,17 +285,15 @@ int DynamicsClientMain(int argc, char** argv) {
                              "incomplete\n", out_dir.c_str());
         return 130;
       }
-      if (console) {
-        console->server().Flush();
-        if (ui_hold) {
-          std::printf("console: run finished; serving until Ctrl-C\n");
-          std::fflush(stdout);
-          while (!run_options.stop->load()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        }
-      }
+      if (console) console->server().Flush();
       WriteSummaryJson(summary, (std::filesystem::path(out_dir) / "summary.json").string());
       WriteRunJson(setup, summary, (std::filesystem::path(out_dir) / "run.json").string());
       PrintSummary(setup, summary, *connection, out_dir);
+      if (console && ui_hold) {
+        std::printf("console: run finished; serving until Ctrl-C\n");
+        std::fflush(stdout);
+        while (!run_options.stop->load()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
       // Frames failed on purpose by the scenario's fault schedule are not a failure.
       return summary.frames_failed == summary.frames_failed_by_faults ? 0 : 1;
     }
