@@ -525,6 +525,12 @@ int main(int argc, char** argv) {
                  "offline runs (the median is the baseline)")
       ->check(CLI::Range(1, 101))
       ->capture_default_str();
+  app.add_option("--step", o.step_s, "plant step, seconds (command -> reading is two steps)")
+      ->check(CLI::Range(1e-4, 0.1))
+      ->capture_default_str();
+  app.add_option("--imu-rate", o.imu_rate_hz, "IMU rate, Hz (one reading per step at 1 / --step)")
+      ->check(CLI::Range(1.0, 10000.0))
+      ->capture_default_str();
   app.add_option("--json", o.json_file, "write the results as JSON to FILE");
   CLI11_PARSE(app, argc, argv);
   try {
