@@ -257,6 +257,20 @@ struct ConsoleModel::Impl {
                      (detail.empty() ? std::string() : ": " + std::string(detail)));
   }
 
+  // A track point of `vehicle` ("" = the commanded one) every track_period_s.
+  void MaybeTrackPoint(const v1::TrueState& at, const std::string& vehicle, double* next_s) {
+    if (at.t_s() + 1e-9 < *next_s) return;
+    *next_s = at.t_s() + options.track_period_s;
+    v1::ConsoleUpdate update;
+    v1::TrackPoint* point = update.mutable_track();
+    point->set_t_s(at.t_s());
+    point->set_north_m(at.x_m());
+    point->set_east_m(at.y_m());
+    point->set_depth_m(at.z_m());
+    point->set_vehicle(vehicle);
+    pending.push_back(std::move(update));
+  }
+
   void BumpDescription() {
     description.set_version(description.version() + 1);
     description_dirty = true;
@@ -785,16 +799,7 @@ void ConsoleModel::ApplyCommands(double t_s, double dt_s, const VehicleState& st
   for (double v : d.truth.nu_b()) nav.values.add_values(v);
   nav.last_t_s = t_s;
   d.SetState(nav, v1::INTERFACE_STATE_OK, "");
-  if (t_s + 1e-9 >= d.next_track_s) {
-    d.next_track_s = t_s + d.options.track_period_s;
-    v1::ConsoleUpdate update;
-    v1::TrackPoint* point = update.mutable_track();
-    point->set_t_s(t_s);
-    point->set_north_m(d.truth.x_m());
-    point->set_east_m(d.truth.y_m());
-    point->set_depth_m(d.truth.z_m());
-    d.pending.push_back(std::move(update));
-  }
+  d.MaybeTrackPoint(d.truth, "", &d.next_track_s);
   // Actuators.
   for (auto [slot_index, values] : {std::pair{d.thrusters, &commands->thruster},
                                     std::pair{d.fins, &commands->fin_angle_rad}}) {
@@ -858,17 +863,7 @@ void ConsoleModel::OnFleetState(const std::string& vehicle, double t_s, const Ve
     if (other.name != vehicle) continue;
     FillTrueState(t_s, state, &other.truth);
     other.have_truth = true;
-    if (t_s + 1e-9 >= other.next_track_s) {
-      other.next_track_s = t_s + d.options.track_period_s;
-      v1::ConsoleUpdate update;
-      v1::TrackPoint* point = update.mutable_track();
-      point->set_t_s(t_s);
-      point->set_north_m(other.truth.x_m());
-      point->set_east_m(other.truth.y_m());
-      point->set_depth_m(other.truth.z_m());
-      point->set_vehicle(vehicle);
-      d.pending.push_back(std::move(update));
-    }
+    d.MaybeTrackPoint(other.truth, vehicle, &other.next_track_s);
     return;
   }
 }
