@@ -3,10 +3,12 @@
 #include <google/protobuf/util/json_util.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -67,7 +69,25 @@ bool NormaliseYamlNumber(const std::string& s, std::string* json_number) {
   return IsJsonNumber(*json_number);
 }
 
-void YamlToJson(const YAML::Node& node, std::string* out) {
+// Aliases (*a) repeat a node without repeating its text, so a few lines can expand into
+// gigabytes of JSON ("billion laughs"); the JSON is capped, and so is the nesting.
+struct JsonBudget {
+  std::size_t max_bytes = 0;
+  int depth = 0;
+};
+
+void CheckJsonBudget(const YAML::Node& node, const std::string& out, const JsonBudget& budget) {
+  if (out.size() > budget.max_bytes) {
+    throw YAML::Exception(node.Mark(), "expands to more than " + std::to_string(budget.max_bytes >> 20) +
+                                           " MiB of fields (aliases repeating large nodes?)");
+  }
+  if (budget.depth > kMaxMessageFileDepth) {
+    throw YAML::Exception(node.Mark(), "nested deeper than " + std::to_string(kMaxMessageFileDepth) + " levels");
+  }
+}
+
+void YamlToJson(const YAML::Node& node, std::string* out, JsonBudget* budget) {
+  CheckJsonBudget(node, *out, *budget);
   switch (node.Type()) {
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
@@ -97,7 +117,9 @@ void YamlToJson(const YAML::Node& node, std::string* out) {
       for (const auto& item : node) {
         if (!first) out->push_back(',');
         first = false;
-        YamlToJson(item, out);
+        ++budget->depth;
+        YamlToJson(item, out, budget);
+        --budget->depth;
       }
       out->push_back(']');
       return;
@@ -112,7 +134,9 @@ void YamlToJson(const YAML::Node& node, std::string* out) {
         if (!kv.first.IsScalar()) throw YAML::Exception(kv.first.Mark(), "mapping keys must be field names");
         AppendJsonString(kv.first.as<std::string>(), out);
         out->push_back(':');
-        YamlToJson(kv.second, out);
+        ++budget->depth;
+        YamlToJson(kv.second, out, budget);
+        --budget->depth;
       }
       out->push_back('}');
       return;
@@ -150,6 +174,30 @@ std::string LocateField(std::string_view text, const std::string& error) {
 
 }  // namespace
 
+namespace {
+
+// Deepest nesting of {} and [] outside strings.
+int JsonNestingDepth(std::string_view text) {
+  int depth = 0, deepest = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '{' || c == '[') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == '}' || c == ']') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+}  // namespace
+
 std::string ReadFileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -169,7 +217,15 @@ void ParseMessageText(std::string_view text, std::string_view source_name,
   if (first == std::string_view::npos) {
     throw std::runtime_error(name + ": file is empty");
   }
+  if (text.size() > kMaxMessageFileBytes) {
+    throw std::runtime_error(name + ": " + std::to_string(text.size()) + " bytes; a scenario, vehicle or spec " +
+                             "file may have at most " + std::to_string(kMaxMessageFileBytes >> 20) + " MiB");
+  }
   if (text[first] == '{') {
+    if (const int depth = JsonNestingDepth(text); depth > kMaxMessageFileDepth) {
+      throw std::runtime_error(name + ": nested deeper than " + std::to_string(kMaxMessageFileDepth) +
+                               " levels (" + std::to_string(depth) + ")");
+    }
     json = std::string(text);
   } else {
     YAML::Node root;
@@ -184,7 +240,8 @@ void ParseMessageText(std::string_view text, std::string_view source_name,
                                out->GetDescriptor()->full_name() + " fields at the top level");
     }
     try {
-      YamlToJson(root, &json);
+      JsonBudget budget{4 * text.size() + (1u << 20), 0};
+      YamlToJson(root, &json, &budget);
     } catch (const YAML::Exception& e) {
       throw std::runtime_error(name + ": line " + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
     }
@@ -200,6 +257,12 @@ void ParseMessageText(std::string_view text, std::string_view source_name,
 }
 
 void LoadMessageFile(const std::string& path, google::protobuf::Message* out) {
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxMessageFileBytes) {
+    throw std::runtime_error(path + ": " + std::to_string(size) + " bytes; a scenario, vehicle or spec file " +
+                             "may have at most " + std::to_string(kMaxMessageFileBytes >> 20) + " MiB");
+  }
   ParseMessageText(ReadFileBytes(path), path, out);
 }
 

@@ -20,7 +20,8 @@ ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 FUZZ_SECONDS=20
 BUILD_DIR="$ROOT/build-fuzz"
 ALL_TARGETS=(fuzz_render_request fuzz_scene_description fuzz_message_file fuzz_esri_ascii
-             fuzz_png_heightmap fuzz_png_sidecar fuzz_xyz_soundings fuzz_obj fuzz_ply fuzz_off)
+             fuzz_png_heightmap fuzz_png_sidecar fuzz_xyz_soundings fuzz_obj fuzz_ply fuzz_off
+             fuzz_scene_memory_estimate)
 TARGETS=("${ALL_TARGETS[@]}")
 
 usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }

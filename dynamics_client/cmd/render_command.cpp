@@ -27,6 +27,23 @@ std::string StatusText(const std::string& rpc, const grpc::Status& status) {
          status.error_message();
 }
 
+// A request the service refused for what it asked (a bad field, a scene or frame too
+// large for the server's limits) is bad input, exit code 2 (std::invalid_argument);
+// anything else is a run-time failure, exit code 1.
+void CheckStatus(const std::string& rpc, const grpc::Status& status) {
+  if (status.ok()) return;
+  switch (status.error_code()) {
+    case grpc::StatusCode::INVALID_ARGUMENT:
+    case grpc::StatusCode::RESOURCE_EXHAUSTED:
+    case grpc::StatusCode::NOT_FOUND:
+    case grpc::StatusCode::OUT_OF_RANGE:
+    case grpc::StatusCode::FAILED_PRECONDITION:
+      throw std::invalid_argument(StatusText(rpc, status));
+    default:
+      throw std::runtime_error(StatusText(rpc, status));
+  }
+}
+
 }  // namespace
 
 v1::Pose ParsePoseArgument(const std::string& text) {
@@ -134,7 +151,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     grpc::ClientContext context;
     PrepareCall(connection, &context);
     const grpc::Status status = connection.stub().LoadScene(&context, load, &info);
-    if (!status.ok()) throw std::runtime_error(StatusText("LoadScene", status));
+    CheckStatus("LoadScene", status);
   };
   load_scene();
   // With several servers, round_robin may send the frame to one that lacks the scene
@@ -160,7 +177,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderEchoSounder(context, request, &result);
     });
-    if (!status.ok()) throw std::runtime_error(StatusText("RenderEchoSounder", status));
+    CheckStatus("RenderEchoSounder", status);
     WriteJson(result, options.out_path);
   } else if (options.sensor == "sss") {
     v1::SideScanRequest request;
@@ -171,7 +188,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderSideScan(context, request, &result);
     });
-    if (!status.ok()) throw std::runtime_error(StatusText("RenderSideScan", status));
+    CheckStatus("RenderSideScan", status);
     WriteJson(result, options.out_path);
   } else if (options.sensor == "camera") {
     v1::CameraRequest request;
@@ -191,7 +208,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderCamera(context, request, &result);
     });
-    if (!status.ok()) throw std::runtime_error(StatusText("RenderCamera", status));
+    CheckStatus("RenderCamera", status);
     WriteImageBytes(result.image(), options.out_path);
     if (!options.depth_path.empty()) {
       WriteDepthImage(result.depth(), result.width_px(), result.height_px(), options.depth_path);
@@ -207,7 +224,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderMultibeam(context, request, &result);
     });
-    if (!status.ok()) throw std::runtime_error(StatusText("RenderMultibeam", status));
+    CheckStatus("RenderMultibeam", status);
     WriteJson(result, options.out_path);
   }
 }

@@ -7,9 +7,12 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "dynamics_client/import/import_limits.h"
+
 namespace bathyray {
 
 TriangleMesh ReadAssimpTriangles(const std::string& content, const std::string& file) {
+  CheckImportFileSize(content, file, "the mesh reader (Assimp)");
   std::string hint = std::filesystem::path(file).extension().string();
   if (!hint.empty() && hint[0] == '.') hint = hint.substr(1);
   Assimp::Importer importer;

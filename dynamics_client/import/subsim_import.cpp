@@ -24,6 +24,8 @@
 #include "proto/proto_conversions.h"
 #include "render_server/scene/text_scan.h"
 
+#include "dynamics_client/import/import_limits.h"
+
 namespace bathyray {
 namespace {
 
@@ -34,6 +36,7 @@ class XmlFile {
  public:
   XmlFile(std::string path, std::string text, ImportReport* report)
       : path_(std::move(path)), text_(std::move(text)), report_(report) {
+    CheckImportFileSize(text_, path_, "the XML reader (pugixml)");
     line_starts_.push_back(0);
     for (size_t i = 0; i < text_.size(); ++i) {
       if (text_[i] == '\n') line_starts_.push_back(i + 1);

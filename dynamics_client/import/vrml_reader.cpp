@@ -13,6 +13,8 @@
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/nodes/SoShape.h>
 
+#include "dynamics_client/import/import_limits.h"
+
 namespace bathyray {
 namespace {
 
@@ -50,6 +52,7 @@ void OnReadError(const SoError* error, void* data) {
 }  // namespace
 
 TriangleMesh ReadVrmlTriangles(const std::string& content, const std::string& file) {
+  CheckImportFileSize(content, file, "the VRML reader (Coin)");
   const std::lock_guard<std::mutex> lock(CoinMutex());
   static const bool initialised = [] {
     SoDB::init();

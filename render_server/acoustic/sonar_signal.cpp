@@ -88,6 +88,10 @@ std::string ValidateSonarSignalSpec(const v1::SonarSignalSpec& spec, std::string
   const v1::WaterSpec& water = spec.water();
   std::string error = ValidateWaterProperties(WaterFromSpec(water, 0.0), Field(field, "water"));
   if (!error.empty()) return error;
+  if (water.sound_speed_profile_size() > kMaxSoundSpeedPoints) {
+    return Field(field, "water.sound_speed_profile") + " has " + std::to_string(water.sound_speed_profile_size()) +
+           " points; at most " + std::to_string(kMaxSoundSpeedPoints) + " are accepted";
+  }
   if (water.sound_speed_profile_size() > 0) {
     try {
       (void)ProfileFromSpec(water);

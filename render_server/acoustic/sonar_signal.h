@@ -43,6 +43,9 @@ struct SonarSignal {
 };
 
 // "" or a message naming field and value.
+// Points of a water.sound_speed_profile (a CTD cast at 1 m steps to 4 km fits).
+inline constexpr int kMaxSoundSpeedPoints = 4096;
+
 std::string ValidateSonarSignalSpec(const v1::SonarSignalSpec& spec, std::string_view field);
 std::string ValidateBeamPatternSpec(const v1::BeamPatternSpec& spec, std::string_view field);
 

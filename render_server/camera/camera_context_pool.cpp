@@ -68,4 +68,10 @@ std::shared_ptr<const TiledGeometry> CameraContextPool::Geometry(const Scene& sc
   return built;
 }
 
+void CameraContextPool::Forget(const std::string& scene_id) {
+  std::lock_guard lock(geometry_mutex_);
+  if (geometry_.erase(scene_id) == 0) return;
+  geometry_order_.erase(std::find(geometry_order_.begin(), geometry_order_.end(), scene_id));
+}
+
 }  // namespace bathyray

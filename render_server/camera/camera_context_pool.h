@@ -49,6 +49,9 @@ class CameraContextPool {
   // The scene's tiled geometry, built on first use (concurrent callers for the same
   // scene wait for one build). Keeps the most recent kMaxCachedScenes scenes.
   std::shared_ptr<const TiledGeometry> Geometry(const Scene& scene);
+  // Drops the scene's geometry (the scene store evicted it): it is freed once no frame
+  // holds it, and each context frees its copy at its next frame (CameraRenderer).
+  void Forget(const std::string& scene_id);
 
   int size() const { return size_; }
   const std::string& gl_renderer() const { return gl_renderer_; }

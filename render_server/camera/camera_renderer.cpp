@@ -156,6 +156,14 @@ CameraRenderer::~CameraRenderer() {
 CameraRenderer::GpuScene& CameraRenderer::Upload(
     const std::shared_ptr<const TiledGeometry>& geometry) {
   ++use_counter_;
+  // A copy that only this context still holds belongs to a scene the pool forgot.
+  std::erase_if(scenes_, [&](GpuScene& s) {
+    if (s.geometry.use_count() > 1 || s.geometry == geometry) return false;
+    glDeleteVertexArrays(1, &s.vao);
+    glDeleteBuffers(1, &s.vbo);
+    glDeleteBuffers(1, &s.ibo);
+    return true;
+  });
   for (GpuScene& s : scenes_) {
     if (s.geometry == geometry) {
       s.last_use = use_counter_;

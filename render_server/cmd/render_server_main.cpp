@@ -1,6 +1,7 @@
 // render_server: the Bathyray render service on a TCP port.
 #include <malloc.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -8,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "render_server/scene/scene_memory_estimate.h"
 #include "render_server/service/render_server_runner.h"
 
 int main(int argc, char** argv) {
@@ -17,6 +19,9 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   mallopt(M_TOP_PAD, 64 << 20);
+  // Each malloc arena reserves 64 MiB of address space; under RLIMIT_AS (prlimit --as)
+  // the default 8 per core would take much of it for nothing.
+  mallopt(M_ARENA_MAX, 2 * static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   CLI::App app{"Bathyray render server: sonar and camera frames over gRPC, no GPU."};
   bathyray::RenderServerOptions options;
   options.listen_address = "127.0.0.1:50051";
@@ -39,10 +44,18 @@ int main(int argc, char** argv) {
                  "requests read from one stream and not yet answered")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  uint64_t scene_cache_mb = options.scene_cache_bytes >> 20;
+  uint64_t memory_limit_mb = 0;
+  app.add_option("--memory-limit-mb", memory_limit_mb,
+                 "the server's memory ceiling, MiB: scenes, uploads and requests in flight are "
+                 "admitted against it before they allocate, and refused (RESOURCE_EXHAUSTED) "
+                 "beyond it (0 = three quarters of physical memory, a cgroup limit or "
+                 "RLIMIT_AS, whichever is least)")
+      ->capture_default_str();
+  uint64_t scene_cache_mb = 0;
   app.add_option("--scene-cache-mb", scene_cache_mb,
-                 "memory bound of the scene cache; least recently used scenes are evicted")
-      ->check(CLI::PositiveNumber)
+                 "the scene budget, MiB, part of --memory-limit-mb: held scenes, builds and "
+                 "uploads in progress; least recently used scenes are evicted (0 = half of "
+                 "--memory-limit-mb, at most 4096)")
       ->capture_default_str();
   int metrics_port = -1;
   app.add_option("--metrics-port", metrics_port,
@@ -89,6 +102,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   options.limits.max_message_bytes = max_message_mb << 20;
+  options.memory_limit_bytes = memory_limit_mb << 20;
   options.scene_cache_bytes = scene_cache_mb << 20;
   options.drain_timeout = std::chrono::milliseconds(static_cast<int64_t>(drain_s * 1000.0));
   if (options.security.tls_cert_file.empty() != options.security.tls_key_file.empty()) {
@@ -108,12 +122,19 @@ int main(int argc, char** argv) {
   std::unique_ptr<bathyray::RenderServer> server;
   try {
     server = std::make_unique<bathyray::RenderServer>(options);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "render_server: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_server: %s\n", e.what());
     return 1;
   }
-  std::printf("render_server: listening on %s:%d (%d render workers)\n", host.c_str(),
-              server->port(), server->service().pool().threads());
+  std::printf("render_server: listening on %s:%d (%d render workers; memory limit %s, scene "
+              "budget %s, request memory %s)\n",
+              host.c_str(), server->port(), server->service().pool().threads(),
+              bathyray::FormatBytes(server->service().memory_ceiling().limit_bytes()).c_str(),
+              bathyray::FormatBytes(server->service().scenes().max_bytes()).c_str(),
+              bathyray::FormatBytes(server->service().request_memory().capacity_bytes()).c_str());
   if (server->metrics_port() > 0) {
     std::printf("render_server: metrics on http://%s:%d/metrics\n", host.c_str(),
                 server->metrics_port());

@@ -30,6 +30,12 @@ struct ElevationGrid {
   std::vector<float> elevation_m;
 };
 
+// A grid's dimensions as a file's header declares them, before anything is read.
+struct GridSize {
+  int64_t rows = 0;
+  int64_t cols = 0;
+};
+
 // Where the NED origin of W lies in grid coordinates.
 struct GridPlacement {
   double origin_northing_m = 0;

@@ -71,6 +71,24 @@ double ParseFinite(const HeaderLine& entry, const char* name, std::string_view f
 
 }  // namespace
 
+std::optional<GridSize> PeekEsriAsciiGridSize(std::string_view content) {
+  LineScanner lines(content);
+  std::string_view line;
+  std::vector<std::string_view> tokens;
+  std::optional<int64_t> rows, cols;
+  // The header is at most a handful of "key value" lines before the first number.
+  for (int header_lines = 0; header_lines < 64 && lines.Next(&line); ++header_lines) {
+    SplitTokens(line, /*split_at_commas=*/false, &tokens, 2);
+    if (tokens.empty()) continue;
+    if (tokens.size() != 2 || ParseDouble(tokens[0])) break;
+    const std::string key = ToLowerAscii(tokens[0]);
+    if (key == "ncols") cols = ParseInteger(tokens[1]);
+    if (key == "nrows") rows = ParseInteger(tokens[1]);
+  }
+  if (!rows || !cols || *rows <= 0 || *cols <= 0) return std::nullopt;
+  return GridSize{*rows, *cols};
+}
+
 ElevationGrid ParseEsriAsciiGrid(std::string_view content, std::string_view file_name) {
   if (IsBlank(content)) throw SceneError(file_name, "empty file");
 
@@ -143,6 +161,10 @@ ElevationGrid ParseEsriAsciiGrid(std::string_view content, std::string_view file
   // Every value takes at least 2 bytes ("0 "), so a short file with a huge header reserves
   // no more than its size warrants; it fails on its missing rows instead.
   grid.elevation_m.reserve(std::min(static_cast<std::size_t>(grid.rows) * grid.cols, content.size() / 2 + 1));
+  // Tokens kept per row: enough to say how long a bad row is, never one per word of a
+  // hostile line. The header loop split the first row with the default cap.
+  const std::size_t max_tokens = 2 * static_cast<std::size_t>(grid.cols) + 16;
+  if (have_data_line) SplitTokens(line, /*split_at_commas=*/false, &tokens, max_tokens);
   int row = 0;
   while (have_data_line) {
     if (!tokens.empty()) {
@@ -153,8 +175,11 @@ ElevationGrid ParseEsriAsciiGrid(std::string_view content, std::string_view file
                              Quoted(tokens[0]) + ")");
       }
       if (tokens.size() != static_cast<std::size_t>(grid.cols)) {
+        // SplitTokens stops one past max_tokens: a longer row reads "more than".
+        const bool cut = tokens.size() > max_tokens;
         throw SceneError(file_name, line_number,
-                         "row " + std::to_string(row + 1) + " has " + std::to_string(tokens.size()) +
+                         "row " + std::to_string(row + 1) + " has " + (cut ? "more than " : "") +
+                             std::to_string(cut ? max_tokens : tokens.size()) +
                              " values, expected ncols = " + std::to_string(grid.cols));
       }
       for (int c = 0; c < grid.cols; ++c) {
@@ -172,7 +197,7 @@ ElevationGrid ParseEsriAsciiGrid(std::string_view content, std::string_view file
       ++row;
     }
     if (!lines.Next(&line)) break;
-    SplitTokens(line, /*split_at_commas=*/false, &tokens);
+    SplitTokens(line, /*split_at_commas=*/false, &tokens, max_tokens);
   }
   if (row < grid.rows) {
     throw SceneError(file_name, lines.line_number(),

@@ -12,6 +12,7 @@
 // Thread safety: pure function.
 #pragma once
 
+#include <optional>
 #include <string_view>
 
 #include "render_server/scene/elevation_grid.h"
@@ -25,5 +26,9 @@ namespace bathyray {
 // rows (truncated file) or extra rows; a non-numeric value; a NaN or inf value (cells
 // without data must hold the NODATA_value). NODATA cells become NaN in the grid.
 ElevationGrid ParseEsriAsciiGrid(std::string_view content, std::string_view file_name);
+
+// ncols and nrows as the header declares them, reading the header lines only; nullopt
+// when they are missing or not positive integers (ParseEsriAsciiGrid then says why).
+std::optional<GridSize> PeekEsriAsciiGridSize(std::string_view content);
 
 }  // namespace bathyray

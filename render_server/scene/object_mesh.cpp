@@ -47,7 +47,29 @@ struct PolygonSoup {
 struct SoupSize {
   int64_t points = 0;
   int64_t polygons = 0;
+  int64_t indices = 0;  // polygon corners, summed (an upper bound for PLY lists)
 };
+
+// Appends to a string, or nowhere (a scan that only counts).
+struct TextSink {
+  std::string* text = nullptr;
+  TextSink& operator+=(std::string_view part) {
+    if (text != nullptr) text->append(part);
+    return *this;
+  }
+  TextSink& operator+=(char c) {
+    if (text != nullptr) text->push_back(c);
+    return *this;
+  }
+};
+
+// SplitTokens keeps one token past its cap: a line that long is refused, not truncated.
+void CheckTokenCount(const std::vector<std::string_view>& tokens, std::string_view file_name, int line_number) {
+  if (tokens.size() > kMaxTokensPerLine) {
+    throw SceneError(file_name, line_number,
+                     "more than " + std::to_string(kMaxTokensPerLine) + " values on one line");
+  }
+}
 
 bool IsFiniteFloat(double value) {
   return std::isfinite(value) && std::abs(value) <= std::numeric_limits<float>::max();
@@ -69,9 +91,11 @@ bool IsIgnoredObjStatement(std::string_view keyword) {
 // Scans an OBJ file and returns the text CGAL is given: its "v" and "f" statements only,
 // rewritten from the checked tokens with single spaces and bare vertex indices (CGAL's
 // reader skips to the next ' ' after each face index, so a tab would hide the next one).
-std::string ScanObj(std::string_view content, std::string_view file_name, SoupSize* size) {
-  std::string text;
-  text.reserve(content.size());
+// With out_text null it only counts.
+SoupSize ScanObj(std::string_view content, std::string_view file_name, std::string* out_text) {
+  if (out_text != nullptr) out_text->reserve(content.size());
+  TextSink text{out_text};
+  int64_t index_count = 0;
   LineScanner lines(content);
   std::string_view line;
   std::vector<std::string_view> tokens;
@@ -83,6 +107,7 @@ std::string ScanObj(std::string_view content, std::string_view file_name, SoupSi
     SplitTokens(StripComment(line), /*split_at_commas=*/false, &tokens);
     if (tokens.empty()) continue;
     const int line_number = lines.line_number();
+    CheckTokenCount(tokens, file_name, line_number);
     const std::string_view keyword = tokens[0];
     if (keyword == "v") {
       if (tokens.size() < 4) {
@@ -124,6 +149,7 @@ std::string ScanObj(std::string_view content, std::string_view file_name, SoupSi
       }
       text += '\n';
       ++face_count;
+      index_count += static_cast<int64_t>(tokens.size()) - 1;
     } else if (!IsIgnoredObjStatement(keyword)) {
       throw SceneError(file_name, line_number, "unknown OBJ statement " + Quoted(keyword));
     }
@@ -134,8 +160,7 @@ std::string ScanObj(std::string_view content, std::string_view file_name, SoupSi
                          std::to_string(vertex_count) + " vertices");
   }
   if (face_count == 0) throw SceneError(file_name, "no faces ('f' lines): nothing to render");
-  *size = {vertex_count, face_count};
-  return text;
+  return {vertex_count, face_count, index_count};
 }
 
 // Scans an ASCII OFF file (one vertex or face per line, as CGAL's reader also expects).
@@ -147,6 +172,7 @@ SoupSize ScanOff(std::string_view content, std::string_view file_name) {
   const auto next_tokens = [&]() {
     while (lines.Next(&line)) {
       SplitTokens(StripComment(line), /*split_at_commas=*/false, &tokens);
+      CheckTokenCount(tokens, file_name, lines.line_number());
       if (!tokens.empty()) return true;
     }
     return false;
@@ -238,6 +264,7 @@ SoupSize ScanOff(std::string_view content, std::string_view file_name) {
     check_colours(tokens.size() - values_per_vertex, /*optional=*/false, &vertex_colour_values);
     check_colour_range(values_per_vertex);
   }
+  int64_t index_count = 0;
   for (int64_t f = 0; f < face_count; ++f) {
     if (!next_tokens()) {
       throw SceneError(file_name, lines.line_number(),
@@ -250,6 +277,7 @@ SoupSize ScanOff(std::string_view content, std::string_view file_name) {
                        "face must start with its vertex count (>= 3) followed by that many indices, got " +
                            Quoted(tokens[0]) + " and " + std::to_string(tokens.size() - 1) + " more values");
     }
+    index_count += *size;
     for (int64_t i = 1; i <= *size; ++i) {
       const std::optional<int64_t> index = ParseInteger(tokens[i]);
       if (!index || *index < 0 || *index >= vertex_count) {
@@ -266,7 +294,7 @@ SoupSize ScanOff(std::string_view content, std::string_view file_name) {
     check_colours(tokens.size() - 1 - static_cast<std::size_t>(*size), /*optional=*/true, &face_colour_values);
     check_colour_range(1 + static_cast<std::size_t>(*size));
   }
-  return {vertex_count, face_count};
+  return {vertex_count, face_count, index_count};
 }
 
 enum class PlyFormat { kAscii, kBinaryLittleEndian, kBinaryBigEndian };
@@ -452,7 +480,9 @@ PlyHeader ParsePlyHeader(std::string_view content, std::string_view file_name) {
 
 // Checks that the binary body holds every item the header declares, with list lengths
 // that fit in the file, so CGAL never sizes a list from garbage.
-void WalkBinaryPlyBody(const PlyHeader& header, std::string_view content, std::string_view file_name) {
+// Returns the sum of the face element's list lengths.
+uint64_t WalkBinaryPlyBody(const PlyHeader& header, std::string_view content, std::string_view file_name) {
+  uint64_t face_list_items = 0;
   const bool big_endian = header.format == PlyFormat::kBinaryBigEndian;
   std::size_t offset = header.body_offset;
   const auto truncated = [&](const PlyElement& element, int64_t item) {
@@ -462,6 +492,7 @@ void WalkBinaryPlyBody(const PlyHeader& header, std::string_view content, std::s
   };
   for (const PlyElement& element : header.elements) {
     if (element.count == 0) continue;
+    const bool is_face = &element == &header.elements[header.face_element];
     std::size_t fixed_bytes = 0;
     bool has_lists = false;
     for (const PlyProperty& property : element.properties) {
@@ -494,6 +525,7 @@ void WalkBinaryPlyBody(const PlyHeader& header, std::string_view content, std::s
                                             std::to_string(item + 1) + ")");
           }
           length = raw;
+          if (is_face) face_list_items += length;
         }
         const uint64_t bytes = length * static_cast<uint64_t>(property.value.bytes);
         if (content.size() - offset < bytes) throw truncated(element, item);
@@ -501,28 +533,32 @@ void WalkBinaryPlyBody(const PlyHeader& header, std::string_view content, std::s
       }
     }
   }
+  return face_list_items;
 }
 
-// Reads whitespace-separated tokens across lines, keeping the line number.
+// Reads whitespace-separated tokens across lines, keeping the line number. Tokens are
+// cut from the line one at a time, so a body written on one huge line holds no list.
 class TokenCursor {
  public:
   TokenCursor(std::string_view text, int first_line_number) : lines_(text, first_line_number) {}
   bool Next(std::string_view* token) {
-    while (next_ == tokens_.size()) {
-      std::string_view line;
-      if (!lines_.Next(&line)) return false;
-      SplitTokens(line, false, &tokens_);
-      next_ = 0;
+    const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; };
+    for (;;) {
+      while (!rest_.empty() && is_space(rest_.front())) rest_.remove_prefix(1);
+      if (!rest_.empty()) break;
+      if (!lines_.Next(&rest_)) return false;
     }
-    *token = tokens_[next_++];
+    std::size_t end = 0;
+    while (end < rest_.size() && !is_space(rest_[end])) ++end;
+    *token = rest_.substr(0, end);
+    rest_.remove_prefix(end);
     return true;
   }
   int line_number() const { return lines_.line_number(); }
 
  private:
   LineScanner lines_;
-  std::vector<std::string_view> tokens_;
-  std::size_t next_ = 0;
+  std::string_view rest_;  // what is left of the current line
 };
 
 // Token of a PLY scalar as CGAL will read it; nullopt when it is not one.
@@ -542,10 +578,13 @@ std::optional<double> ParsePlyToken(std::string_view token, PlyScalar type) {
 }
 
 // Checks every token of an ASCII body against the header's types, with line numbers.
-void WalkAsciiPlyBody(const PlyHeader& header, std::string_view content, std::string_view file_name) {
+// Returns the sum of the face element's list lengths.
+uint64_t WalkAsciiPlyBody(const PlyHeader& header, std::string_view content, std::string_view file_name) {
   TokenCursor cursor(content.substr(header.body_offset), header.body_first_line);
   std::string_view token;
+  uint64_t face_list_items = 0;
   for (const PlyElement& element : header.elements) {
+    const bool is_face = &element == &header.elements[header.face_element];
     for (int64_t item = 0; item < element.count; ++item) {
       const auto where = [&](const PlyProperty& property) {
         return " (element " + Quoted(element.name) + ", item " + std::to_string(item + 1) + " of " +
@@ -564,14 +603,31 @@ void WalkAsciiPlyBody(const PlyHeader& header, std::string_view content, std::st
         if (length < 0) {
           throw SceneError(file_name, cursor.line_number(), "negative list length " + Quoted(token) + where(property));
         }
+        if (is_face && property.list_count) face_list_items += static_cast<uint64_t>(length);
         for (int64_t i = 0; i < static_cast<int64_t>(length); ++i) next(property, property.value);
       }
     }
   }
+  return face_list_items;
 }
 
 std::istringstream StreamOf(std::string text) {
   return std::istringstream(std::move(text), std::ios::in | std::ios::binary);
+}
+
+SoupSize ScanPly(std::string_view content, std::string_view file_name) {
+  const PlyHeader header = ParsePlyHeader(content, file_name);
+  const uint64_t indices = header.format == PlyFormat::kAscii ? WalkAsciiPlyBody(header, content, file_name)
+                                                              : WalkBinaryPlyBody(header, content, file_name);
+  return {header.elements[header.vertex_element].count, header.elements[header.face_element].count,
+          static_cast<int64_t>(std::min<uint64_t>(indices, std::numeric_limits<int64_t>::max()))};
+}
+
+// The scan of each format, which checks the file before CGAL reads it.
+SoupSize ScanObjectMesh(std::string_view extension, std::string_view content, std::string_view file_name) {
+  if (extension == ".obj") return ScanObj(content, file_name, nullptr);
+  if (extension == ".off") return ScanOff(content, file_name);
+  return ScanPly(content, file_name);
 }
 
 PolygonSoup ReadWithCgal(std::string_view extension, std::string_view content, std::string_view file_name) {
@@ -580,20 +636,16 @@ PolygonSoup ReadWithCgal(std::string_view extension, std::string_view content, s
   bool ok = false;
   SoupSize expected;
   if (extension == ".obj") {
-    std::istringstream stream = StreamOf(ScanObj(content, file_name, &expected));
+    std::string text;
+    expected = ScanObj(content, file_name, &text);
+    std::istringstream stream = StreamOf(std::move(text));
     ok = CGAL::IO::read_OBJ(stream, soup.points, soup.polygons, quiet);
   } else if (extension == ".off") {
     expected = ScanOff(content, file_name);
     std::istringstream stream = StreamOf(std::string(content));
     ok = CGAL::IO::read_OFF(stream, soup.points, soup.polygons, quiet);
   } else {
-    const PlyHeader header = ParsePlyHeader(content, file_name);
-    if (header.format == PlyFormat::kAscii) {
-      WalkAsciiPlyBody(header, content, file_name);
-    } else {
-      WalkBinaryPlyBody(header, content, file_name);
-    }
-    expected = {header.elements[header.vertex_element].count, header.elements[header.face_element].count};
+    expected = ScanPly(content, file_name);
     std::istringstream stream = StreamOf(std::string(content));
     ok = CGAL::IO::read_PLY(stream, soup.points, soup.polygons, quiet);
   }
@@ -758,13 +810,32 @@ TriangleMesh MeshFromSoup(const PolygonSoup& soup) {
 
 }  // namespace
 
-TriangleMesh ParseObjectMesh(std::string_view content, std::string_view file_name) {
-  const std::string extension = LowercaseExtension(file_name);
+namespace {
+
+std::string CheckedMeshExtension(std::string_view content, std::string_view file_name) {
+  std::string extension = LowercaseExtension(file_name);
   if (extension != ".obj" && extension != ".ply" && extension != ".off") {
     throw SceneError(file_name, "unsupported object mesh extension " + Quoted(extension) +
                                     "; supported: .obj, .ply, .off");
   }
   if (IsBlank(content)) throw SceneError(file_name, "empty file");
+  return extension;
+}
+
+}  // namespace
+
+ObjectMeshSize MeasureObjectMesh(std::string_view content, std::string_view file_name) {
+  const std::string extension = CheckedMeshExtension(content, file_name);
+  const SoupSize size = ScanObjectMesh(extension, content, file_name);
+  ObjectMeshSize out;
+  out.points = static_cast<uint64_t>(size.points);
+  out.polygons = static_cast<uint64_t>(size.polygons);
+  out.corners = static_cast<uint64_t>(size.indices);
+  return out;
+}
+
+TriangleMesh ParseObjectMesh(std::string_view content, std::string_view file_name) {
+  const std::string extension = CheckedMeshExtension(content, file_name);
   try {
     const PolygonSoup soup = ReadWithCgal(extension, content, file_name);
     CheckSoup(soup, file_name);

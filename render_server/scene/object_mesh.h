@@ -11,6 +11,7 @@
 // Thread safety: pure function.
 #pragma once
 
+#include <cstdint>
 #include <string_view>
 
 #include "render_server/scene/triangle_mesh.h"
@@ -26,5 +27,17 @@ namespace bathyray {
 // with fewer vertices or faces than its OFF header declares; for PLY: a bad header (with its line), a truncated or malformed
 // body (with the line for ASCII PLY); and any file CGAL's reader refuses.
 TriangleMesh ParseObjectMesh(std::string_view content, std::string_view file_name);
+
+// What ParseObjectMesh would build, counted by the same scan that checks the file before
+// CGAL reads it; nothing is allocated in proportion to the mesh, so the scene's memory
+// can be admitted first (scene_memory_estimate.h). A polygon of k corners becomes k - 2
+// triangles, so triangles <= corners - 2 * polygons. Throws what ParseObjectMesh throws
+// for a malformed file (the scan's errors).
+struct ObjectMeshSize {
+  uint64_t points = 0;
+  uint64_t polygons = 0;
+  uint64_t corners = 0;  // summed over polygons (PLY: over every list of the face element)
+};
+ObjectMeshSize MeasureObjectMesh(std::string_view content, std::string_view file_name);
 
 }  // namespace bathyray

@@ -62,6 +62,12 @@ double FiniteValue(const YAML::Node& value, const char* key, std::string_view si
 }
 
 Sidecar ParseSidecar(std::string_view yaml, std::string_view sidecar_name) {
+  // Six keys fit in a few hundred bytes; a bigger sidecar is not one (yaml-cpp would hold
+  // a node per scalar of it).
+  if (yaml.size() > kMaxSidecarBytes) {
+    throw SceneError(sidecar_name, "sidecar of " + std::to_string(yaml.size()) + " bytes; at most " +
+                                       std::to_string(kMaxSidecarBytes) + " bytes are accepted");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml));
@@ -138,8 +144,11 @@ uint32_t ReadBigEndian32(std::string_view bytes, std::size_t offset) {
 }
 
 // Checks what the PNG header (signature + IHDR, the first 26 bytes) promises before
-// decoding, so a colour image or a huge one is refused without decoding it.
-void CheckPngHeader(std::string_view png_bytes, std::string_view file_name) {
+// decoding, so a colour image or a huge one is refused without decoding it. Returns the
+// image's chunks that decoding needs (signature, IHDR, IDAT, IEND): ancillary chunks are
+// dropped, so a compressed text or ICC profile chunk (zTXt, iTXt, iCCP: a decompression
+// bomb for libpng) never reaches the decoder.
+std::string CriticalPngChunks(std::string_view png_bytes, std::string_view file_name) {
   constexpr std::string_view kSignature("\x89PNG\r\n\x1a\n", 8);
   if (png_bytes.substr(0, kSignature.size()) != kSignature) {
     throw SceneError(file_name, "not a PNG file (the PNG signature is missing)");
@@ -171,6 +180,9 @@ void CheckPngHeader(std::string_view png_bytes, std::string_view file_name) {
   // Every chunk (length, type, data, CRC) must fit in the file: libpng sizes its buffer from
   // a chunk's declared length before reading it, so a 94-byte file declaring a 2 GB zTXt
   // chunk made it allocate and clear 2 GB (found by fuzzing).
+  std::string critical;
+  critical.reserve(png_bytes.size());
+  critical.append(kSignature);
   std::size_t offset = kSignature.size();
   while (offset < png_bytes.size()) {
     const std::size_t left = png_bytes.size() - offset;
@@ -186,9 +198,12 @@ void CheckPngHeader(std::string_view png_bytes, std::string_view file_name) {
                                       " follow (truncated?)");
     }
     const std::string_view type = png_bytes.substr(offset + 4, 4);
+    // Upper-case first letter: a critical chunk (IHDR, PLTE, IDAT, IEND).
+    if (type[0] >= 'A' && type[0] <= 'Z') critical.append(png_bytes.substr(offset, 12 + length));
     offset += 12 + length;
     if (type == "IEND") break;
   }
+  return critical;
 }
 
 template <typename Count>
@@ -208,24 +223,29 @@ void ConvertCounts(const cv::Mat& image, const Sidecar& sidecar, std::vector<flo
 
 std::string SidecarFileName(std::string_view png_file_name) { return std::string(png_file_name) + ".yaml"; }
 
+std::optional<GridSize> PeekPngHeightmapSize(std::string_view png_bytes) {
+  if (png_bytes.size() < 26 || png_bytes.substr(12, 4) != "IHDR") return std::nullopt;
+  return GridSize{ReadBigEndian32(png_bytes, 20), ReadBigEndian32(png_bytes, 16)};
+}
+
 ElevationGrid ParsePngHeightmap(std::string_view png_bytes, std::string_view sidecar_yaml,
                                 std::string_view file_name) {
   const std::string sidecar_name = SidecarFileName(file_name);
   const Sidecar sidecar = ParseSidecar(sidecar_yaml, sidecar_name);
-  CheckPngHeader(png_bytes, file_name);
   if (png_bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
     throw SceneError(file_name, "PNG file of " + std::to_string(png_bytes.size()) + " bytes is too large");
   }
+  std::string critical = CriticalPngChunks(png_bytes, file_name);
 
   cv::Mat image;
   try {
-    // imdecode only reads the buffer; the cast is for cv::Mat's constructor.
-    const cv::Mat encoded(1, static_cast<int>(png_bytes.size()), CV_8UC1,
-                          const_cast<char*>(png_bytes.data()));
+    // imdecode only reads the buffer.
+    const cv::Mat encoded(1, static_cast<int>(critical.size()), CV_8UC1, critical.data());
     image = cv::imdecode(encoded, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
     throw SceneError(file_name, std::string("PNG does not decode: ") + e.what());
   }
+  critical = std::string();
   if (image.empty()) throw SceneError(file_name, "PNG does not decode (corrupt or truncated image data)");
   if (image.channels() != 1) {
     throw SceneError(file_name, "PNG decodes to " + std::to_string(image.channels()) +

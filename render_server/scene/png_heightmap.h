@@ -13,6 +13,8 @@
 // Thread safety: pure functions.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -25,6 +27,13 @@ namespace bathyray {
 // in error messages.
 std::string SidecarFileName(std::string_view png_file_name);
 
+// Largest sidecar accepted, bytes.
+inline constexpr std::size_t kMaxSidecarBytes = 64u << 10;
+
+// rows x cols as the PNG's IHDR declares them, without decoding; nullopt when the bytes
+// have no IHDR where a PNG has it (ParsePngHeightmap then says why).
+std::optional<GridSize> PeekPngHeightmapSize(std::string_view png_bytes);
+
 // png_bytes: the whole PNG file; sidecar_yaml: the whole sidecar. file_name (the PNG's
 // name) and SidecarFileName(file_name) are only used in error messages.
 // Throws SceneError for: bytes that are not a PNG or do not decode (also a chunk whose
@@ -32,7 +41,8 @@ std::string SidecarFileName(std::string_view png_file_name);
 // or palette image, or a bit depth below 8; an image over kMaxGridCells pixels; sidecar
 // YAML that does not parse (with yaml-cpp's line); a missing, duplicate, unknown or
 // invalid sidecar key (naming the key, the sidecar file and the line); a nodata_value
-// outside the image's count range.
+// outside the image's count range; a sidecar over kMaxSidecarBytes. Ancillary chunks
+// (text, ICC profiles) are ignored: only IHDR, IDAT and IEND reach the decoder.
 ElevationGrid ParsePngHeightmap(std::string_view png_bytes, std::string_view sidecar_yaml,
                                 std::string_view file_name);
 

@@ -73,8 +73,9 @@ std::vector<v1::SceneUploadChunk> ChunkSceneBundle(const v1::SceneDescription& s
   return chunks;
 }
 
-SceneBundleAssembler::SceneBundleAssembler(uint64_t max_bundle_bytes)
-    : max_bundle_bytes_(max_bundle_bytes) {}
+SceneBundleAssembler::SceneBundleAssembler(uint64_t max_bundle_bytes,
+                                           std::function<void(uint64_t total_bytes)> admit)
+    : max_bundle_bytes_(max_bundle_bytes), admit_(std::move(admit)) {}
 
 void SceneBundleAssembler::CheckUsable() const {
   if (spent_) {
@@ -100,6 +101,7 @@ bool SceneBundleAssembler::Add(const v1::SceneUploadChunk& chunk) {
                                 " exceeds the server's limit of " +
                                 std::to_string(max_bundle_bytes_) + " bytes");
     }
+    if (admit_) admit_(chunk.total_bytes());  // before the buffer is reserved
     scene_id_ = chunk.scene_id();
     total_bytes_ = chunk.total_bytes();
     buffer_.reserve(total_bytes_);

@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -65,7 +66,11 @@ std::vector<v1::SceneUploadChunk> ChunkSceneBundle(const v1::SceneDescription& s
 // spent: every later Add/Finish throws SceneInputError.
 class SceneBundleAssembler {
  public:
-  explicit SceneBundleAssembler(uint64_t max_bundle_bytes);
+  // admit (optional) is called with the announced total_bytes once they passed the
+  // bundle limit and before any buffer is reserved: the service promises the memory
+  // there (SceneStore::Reserve), and an exception it throws refuses the bundle.
+  explicit SceneBundleAssembler(uint64_t max_bundle_bytes,
+                                std::function<void(uint64_t total_bytes)> admit = {});
 
   // Adds one chunk; true when the bundle is complete. Throws SceneInputError naming the
   // field: scene_id not 64 lower-case hex chars; total_bytes 0 (empty bundle);
@@ -90,6 +95,7 @@ class SceneBundleAssembler {
   void CheckUsable() const;
 
   uint64_t max_bundle_bytes_;
+  std::function<void(uint64_t)> admit_;
   std::string scene_id_;
   uint64_t total_bytes_ = 0;
   uint64_t received_bytes_ = 0;

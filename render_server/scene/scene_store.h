@@ -7,6 +7,16 @@
 // shared_ptr keeps it alive, so bytes_held() counts what the store holds, not what the
 // process holds. Memory per scene is Scene::memory_bytes() (an estimate, see scene.h).
 //
+// Admission: memory is promised before it is allocated. A new scene is estimated from
+// its files' headers and counts (EstimateSceneMemory, scene_memory_estimate.h) and its
+// build reserves that estimate; an upload being assembled reserves its bytes (Reserve).
+// Held scenes, builds and uploads in progress count against the one budget together, so
+// ten concurrent uploads cannot add up past it; held scenes are evicted to make room,
+// reservations are not. What does not fit gets SceneStoreFull (RESOURCE_EXHAUSTED) with
+// the file, its dimensions and the budget, before anything is parsed. With a
+// MemoryCeiling (process_memory.h) every reservation is also checked against the
+// process's own memory limit.
+//
 // Thread safety: all methods may be called concurrently. The eviction listener is
 // called outside the store's lock, on the thread whose Load evicted.
 #pragma once
@@ -23,8 +33,10 @@
 #include <string>
 #include <vector>
 
+#include "render_server/scene/process_memory.h"
 #include "render_server/scene/scene.h"
 #include "render_server/scene/scene_bundle.h"
+#include "render_server/scene/scene_memory_estimate.h"
 
 namespace bathyray {
 
@@ -34,13 +46,49 @@ class SceneStoreFull : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+struct SceneStoreOptions {
+  // The OpenGL contexts that may each hold a copy of a scene's camera geometry; counted in
+  // every scene's estimate.
+  int camera_contexts = 0;
+  // Checked with every reservation when set; must outlive the store.
+  const MemoryCeiling* ceiling = nullptr;
+  // How the budget is set, for messages ("--scene-cache-mb").
+  std::string budget_name = "--scene-cache-mb";
+};
+
 class SceneStore {
  public:
   // terrains_dir: where scene files given by name are read ("" = none). Holds at most
-  // max_scenes scenes and max_bytes of Scene::memory_bytes(). Throws
+  // max_scenes scenes and max_bytes of memory: held scenes (Scene::memory_bytes() plus
+  // their camera geometry's estimate) and reservations together. Throws
   // std::invalid_argument when max_scenes or max_bytes is 0.
   SceneStore(std::filesystem::path terrains_dir, size_t max_scenes,
-             uint64_t max_bytes = 4ull << 30);
+             uint64_t max_bytes = 4ull << 30, SceneStoreOptions options = {});
+  ~SceneStore();
+
+  // Bytes promised to work in progress; returned to the budget when it ends. Movable.
+  class Reservation {
+   public:
+    Reservation() = default;
+    Reservation(Reservation&& other) noexcept { *this = std::move(other); }
+    Reservation& operator=(Reservation&& other) noexcept;
+    ~Reservation() { Release(); }
+    uint64_t bytes() const { return bytes_; }
+    void Release();
+
+   private:
+    friend class SceneStore;
+    Reservation(SceneStore* store, uint64_t bytes) : store_(store), bytes_(bytes) {}
+    SceneStore* store_ = nullptr;
+    uint64_t bytes_ = 0;
+  };
+
+  // Promises bytes to the work `what` describes, with its size (the error's start, e.g.
+  // "scene_upload of 12.0 MiB needs about 24.0 MiB to assemble"), evicting
+  // least recently used scenes to make room. Throws SceneStoreFull when bytes exceed the
+  // whole budget, when reservations already hold too much of it, or when the memory
+  // ceiling refuses.
+  Reservation Reserve(uint64_t bytes, const std::string& what);
 
   // Resolves, validates, hashes and (if new) builds the scene, evicting least recently
   // used scenes to make room; a held scene becomes the most recently used. Throws the
@@ -55,8 +103,11 @@ class SceneStore {
   // Held scenes' infos, by id. Leaves the LRU order alone.
   std::vector<v1::SceneInfo> List() const;
 
-  // Sum of memory_bytes() of the held scenes; <= max_bytes() at all times.
+  // Memory of the held scenes (memory_bytes() plus their camera estimate); with
+  // bytes_reserved() <= max_bytes() at all times.
   uint64_t bytes_held() const;
+  // Bytes promised to uploads and builds in progress.
+  uint64_t bytes_reserved() const;
   // Number of held scenes; <= max_scenes().
   size_t size() const;
   uint64_t max_bytes() const { return max_bytes_; }
@@ -76,12 +127,18 @@ class SceneStore {
 
   // Requires mutex_. The held scene (now most recently used) or nullptr.
   std::shared_ptr<const Scene> FindLocked(const std::string& scene_id) const;
-  // Builds the scene registered in building_ under id, inserts it (evicting to make
-  // room, the ids into *evicted_ids) and fulfils *promise with it or with the error.
+  // Estimates, admits and builds the scene registered in building_ under id, inserts it
+  // (evicting to make room, the ids into *evicted_ids) and fulfils *promise with it or
+  // with the error.
   std::shared_ptr<const Scene> BuildAndInsert(const v1::SceneDescription& scene,
                                               const std::string& id,
                                               std::promise<std::shared_ptr<const Scene>>* promise,
                                               std::vector<std::string>* evicted_ids);
+  // Requires mutex_. Evicts least recently used scenes until bytes more fit beside the
+  // held and reserved bytes (or nothing is left to evict); true when they fit.
+  bool MakeRoomLocked(uint64_t bytes, std::vector<std::string>* evicted_ids);
+  Reservation ReserveEvicting(uint64_t bytes, const std::string& what,
+                              std::vector<std::string>* evicted_ids);
   void NotifyEvicted(const std::vector<std::string>& evicted_ids) const;
 
   std::filesystem::path terrains_dir_;
@@ -92,6 +149,8 @@ class SceneStore {
   // Most recently used first. Find() reorders it, hence mutable.
   mutable std::list<std::string> lru_;
   uint64_t bytes_held_ = 0;
+  uint64_t bytes_reserved_ = 0;
+  SceneStoreOptions options_;
   // Builds in progress, so concurrent loads of one scene share one build.
   std::map<std::string, SceneFuture> building_;
   std::function<void(const std::string&)> eviction_listener_;

@@ -27,11 +27,12 @@ bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' ||
 
 }  // namespace
 
-void SplitTokens(std::string_view line, bool split_at_commas, std::vector<std::string_view>* tokens) {
+void SplitTokens(std::string_view line, bool split_at_commas, std::vector<std::string_view>* tokens,
+                 std::size_t max_tokens) {
   tokens->clear();
   std::size_t i = 0;
   const auto is_separator = [split_at_commas](char c) { return IsSpace(c) || (split_at_commas && c == ','); };
-  while (i < line.size()) {
+  while (i < line.size() && tokens->size() <= max_tokens) {
     while (i < line.size() && is_separator(line[i])) ++i;
     const std::size_t start = i;
     while (i < line.size() && !is_separator(line[i])) ++i;

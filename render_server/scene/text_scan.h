@@ -14,6 +14,10 @@
 
 namespace bathyray {
 
+// Default cap of SplitTokens: more words than any line of our formats needs (an ESRI row
+// passes its own ncols).
+inline constexpr std::size_t kMaxTokensPerLine = 1u << 16;
+
 // Walks a text line by line. A line ends at '\n'; a trailing '\r' is dropped (CRLF files).
 class LineScanner {
  public:
@@ -37,8 +41,11 @@ class LineScanner {
 };
 
 // Replaces *tokens with the tokens of line, split at spaces, tabs, vertical whitespace and,
-// when split_at_commas, commas. Empty tokens are skipped.
-void SplitTokens(std::string_view line, bool split_at_commas, std::vector<std::string_view>* tokens);
+// when split_at_commas, commas. Empty tokens are skipped. At most max_tokens + 1 tokens
+// are kept, so a caller that expects max_tokens can tell "too many" without holding a
+// token for every word of a hostile line (a one-line file of 10^8 values).
+void SplitTokens(std::string_view line, bool split_at_commas, std::vector<std::string_view>* tokens,
+                 std::size_t max_tokens = kMaxTokensPerLine);
 
 // line up to its first '#'.
 std::string_view StripComment(std::string_view line);

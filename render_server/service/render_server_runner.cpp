@@ -31,6 +31,7 @@ RenderServiceOptions ServiceOptions(const RenderServerOptions& options, ServerMe
   service.worker_threads = options.threads;
   service.max_queued = options.max_queued;
   service.stream_window = options.stream_window;
+  service.memory_limit_bytes = options.memory_limit_bytes;
   service.scene_cache_bytes = options.scene_cache_bytes;
   service.token = LoadToken(options.security.token_file);
   service.metrics = metrics;
@@ -48,11 +49,13 @@ RenderServiceOptions ServiceOptions(const RenderServerOptions& options, ServerMe
 RenderServer::RenderServer(const RenderServerOptions& options)
     : metrics_(std::make_unique<ServerMetrics>(options.metrics_address)),
       service_(std::make_unique<RenderServiceImpl>(ServiceOptions(options, metrics_.get()))),
-      // Large enough for the largest camera frame the limits allow.
+      // Large enough for the largest camera frame the limits allow, and no more than an
+      // eighth of the memory ceiling: gRPC holds a message whole before a handler sees it.
       max_message_bytes_(static_cast<int>(std::min<uint64_t>(
-          std::max<uint64_t>(static_cast<uint64_t>(options.limits.max_message_bytes),
-                             CameraMessageBytes(options.limits.max_camera_pixels)),
-          static_cast<uint64_t>(std::numeric_limits<int>::max())))),
+          {std::max<uint64_t>(static_cast<uint64_t>(options.limits.max_message_bytes),
+                              CameraMessageBytes(options.limits.max_camera_pixels)),
+           service_->memory_ceiling().limit_bytes() / 8,
+           static_cast<uint64_t>(std::numeric_limits<int>::max())}))),
       drain_timeout_(options.drain_timeout) {
   grpc::EnableDefaultHealthCheckService(true);
   // Server reflection (grpc.reflection.v1alpha), so grpc_cli and grpcurl can list and

@@ -31,7 +31,10 @@ struct RenderServerOptions {
   size_t max_queued = 256;
   // Requests read from one stream and not yet answered.
   size_t stream_window = 32;
-  uint64_t scene_cache_bytes = 4ull << 30;
+  // The process's memory ceiling (--memory-limit-mb); 0: DefaultMemoryLimitBytes().
+  uint64_t memory_limit_bytes = 0;
+  // The scene budget, part of the ceiling (--scene-cache-mb); 0: half of it, <= 4 GiB.
+  uint64_t scene_cache_bytes = 0;
   // "host:port" of the Prometheus /metrics endpoint; empty: none.
   std::string metrics_address;
   // TLS and the shared token (server_security.h).
@@ -43,7 +46,8 @@ struct RenderServerOptions {
 class RenderServer {
  public:
   // Throws std::runtime_error when the address cannot be bound or a TLS/token file is
-  // unusable (naming it).
+  // unusable (naming it), std::invalid_argument when the memory limit cannot hold the
+  // scene budget and the requests (render_service.h).
   explicit RenderServer(const RenderServerOptions& options);
   ~RenderServer();
   RenderServer(const RenderServer&) = delete;

@@ -114,12 +114,18 @@ struct RenderServiceImpl::StreamSession {
   std::condition_variable changed;
   // Read and not yet written (queued, rendering or in the outbox).
   size_t unanswered = 0;
-  std::deque<v1::RenderResult> outbox;
+  // A result waiting to be written keeps its memory reserved until it is.
+  struct Pending {
+    v1::RenderResult result;
+    std::shared_ptr<RequestMemoryBudget::Reservation> memory;
+  };
+  std::deque<Pending> outbox;
   bool reading_done = false;
   bool write_failed = false;
   std::atomic<bool> cancelled{false};
   const std::atomic<bool>* draining = nullptr;
   std::unique_ptr<SceneBundleAssembler> bundle;
+  SceneStore::Reservation upload_memory;  // the bundle's, while it is assembled and built
 
   // While draining, a stream with nothing unanswered is ended at once: its gRPC thread
   // may be blocked reading a client that sends nothing more. Called under mutex.
@@ -127,10 +133,11 @@ struct RenderServiceImpl::StreamSession {
     if (draining->load() && unanswered == 0 && !reading_done) context->TryCancel();
   }
 
-  void Answer(v1::RenderResult result) {
+  void Answer(v1::RenderResult result,
+              std::shared_ptr<RequestMemoryBudget::Reservation> memory = nullptr) {
     {
       std::lock_guard lock(mutex);
-      outbox.push_back(std::move(result));
+      outbox.push_back({std::move(result), std::move(memory)});
     }
     changed.notify_all();
   }
@@ -140,12 +147,13 @@ struct RenderServiceImpl::StreamSession {
     for (;;) {
       changed.wait(lock, [this] { return !outbox.empty() || (reading_done && unanswered == 0); });
       if (outbox.empty()) return;
-      v1::RenderResult result = std::move(outbox.front());
+      Pending pending = std::move(outbox.front());
       outbox.pop_front();
       const bool failed = write_failed;
       lock.unlock();
       // After a failed write the results are dropped: the client is gone.
-      const bool ok = !failed && stream->Write(result);
+      const bool ok = !failed && stream->Write(pending.result);
+      pending = Pending();  // the result's memory goes back to the budget
       lock.lock();
       if (!ok) {
         write_failed = true;
@@ -167,18 +175,57 @@ void RenderServiceImpl::StartDraining() {
   }
 }
 
+namespace {
+
+uint64_t MemoryLimitBytes(const RenderServiceOptions& options) {
+  return options.memory_limit_bytes > 0 ? options.memory_limit_bytes : DefaultMemoryLimitBytes();
+}
+
+uint64_t SceneBudgetBytes(const RenderServiceOptions& options) {
+  if (options.scene_cache_bytes > 0) return options.scene_cache_bytes;
+  return std::min<uint64_t>(4ull << 30, MemoryLimitBytes(options) / 2);
+}
+
+SceneStoreOptions StoreOptions(const RenderServiceOptions& options, const MemoryCeiling* ceiling) {
+  SceneStoreOptions store;
+  store.camera_contexts = options.camera.gl_contexts > 0 ? options.camera.gl_contexts : 2;
+  store.ceiling = ceiling;
+  return store;
+}
+
+// The least request memory a server starts with: one large frame.
+constexpr uint64_t kMinRequestMemoryBytes = 64ull << 20;
+
+}  // namespace
+
 RenderServiceImpl::RenderServiceImpl(const RenderServiceOptions& options)
     : limits_(options.limits),
       token_(options.token),
       stream_window_(std::max<size_t>(1, options.stream_window)),
       metrics_(options.metrics),
-      scenes_(options.terrains_dir, options.limits.max_scenes, options.scene_cache_bytes),
+      ceiling_(std::make_unique<MemoryCeiling>(MemoryLimitBytes(options))),
+      scenes_(options.terrains_dir, options.limits.max_scenes, SceneBudgetBytes(options),
+              StoreOptions(options, ceiling_.get())),
       cameras_(std::make_unique<CameraContextPool>(LoadShaderSources(options.camera.shaders_dir),
                                                    options.camera.gl_contexts)),
       pool_(std::make_unique<RenderWorkerPool>(options.worker_threads, options.max_queued)) {
-  if (metrics_ != nullptr) {
-    scenes_.SetEvictionListener([this](const std::string&) { metrics_->RecordSceneEviction(); });
+  // What the process holds now (libraries, GL contexts, workers) is not for requests.
+  const uint64_t limit = ceiling_->limit_bytes();
+  const uint64_t own = ReadProcessMemory().resident_bytes;
+  const uint64_t scene_budget = scenes_.max_bytes();
+  if (limit < scene_budget + own + kMinRequestMemoryBytes) {
+    throw std::invalid_argument(
+        "--memory-limit-mb " + std::to_string(limit >> 20) + " leaves less than " +
+        FormatBytes(kMinRequestMemoryBytes) + " for requests after --scene-cache-mb " +
+        std::to_string(scene_budget >> 20) + " and the " + FormatBytes(own) +
+        " the server holds at start; raise --memory-limit-mb or lower --scene-cache-mb");
   }
+  request_memory_ = std::make_unique<RequestMemoryBudget>(limit - scene_budget - own, ceiling_.get());
+  // An evicted scene's camera geometry goes with it: the store counted it in the scene.
+  scenes_.SetEvictionListener([this](const std::string& scene_id) {
+    cameras_->Forget(scene_id);
+    if (metrics_ != nullptr) metrics_->RecordSceneEviction();
+  });
 }
 
 namespace {
@@ -308,7 +355,9 @@ grpc::Status RenderServiceImpl::UploadScene(grpc::ServerContext* context,
   grpc::Status status = Authorize(*context);
   if (status.ok()) {
     status = Guard("UploadScene", [&] {
-      SceneBundleAssembler bundle(limits_.max_scene_bundle_bytes);
+      SceneStore::Reservation memory;
+      SceneBundleAssembler bundle(limits_.max_scene_bundle_bytes,
+                                  [&](uint64_t total_bytes) { memory = ReserveUpload(total_bytes); });
       v1::SceneUploadChunk chunk;
       bool complete = false;
       grpc::Status chunk_status = grpc::Status::OK;
@@ -341,6 +390,42 @@ grpc::Status RenderServiceImpl::UploadScene(grpc::ServerContext* context,
   }
   Record("upload_scene", status, start, 0);
   return status;
+}
+
+SceneStore::Reservation RenderServiceImpl::ReserveUpload(uint64_t total_bytes) {
+  // The assembled bytes, then the description parsed from them while the bytes go.
+  const uint64_t bytes = 2 * total_bytes;
+  return scenes_.Reserve(bytes, "scene_upload of " + FormatBytes(total_bytes) + " needs about " +
+                                    FormatBytes(bytes) + " to assemble");
+}
+
+grpc::Status RenderServiceImpl::AdmitRequestMemory(
+    uint64_t bytes, std::string_view field, bool prepaid,
+    std::shared_ptr<RequestMemoryBudget::Reservation>* held) {
+  const std::string what = Prefixed(field, "spec");
+  if (prepaid) return request_memory_->CheckFits(bytes, what);
+  return request_memory_->TryReserve(bytes, what, held);
+}
+
+uint64_t RenderServiceImpl::StreamFrameBytes(const v1::RenderRequest& request) const {
+  bool valid = false;
+  switch (request.sensor_case()) {
+    case v1::RenderRequest::kEchoSounder:
+      valid = ValidateEchoSounderRequest(request.echo_sounder(), limits_, "").ok();
+      break;
+    case v1::RenderRequest::kSideScan:
+      valid = ValidateSideScanRequest(request.side_scan(), limits_, "").ok();
+      break;
+    case v1::RenderRequest::kMultibeam:
+      valid = ValidateMultibeamRequest(request.multibeam(), limits_, "").ok();
+      break;
+    case v1::RenderRequest::kCamera:
+      valid = ValidateCameraRequest(request.camera(), limits_, "").ok();
+      break;
+    case v1::RenderRequest::SENSOR_NOT_SET:
+      break;
+  }
+  return RequestMemoryBytes(valid ? request : v1::RenderRequest());
 }
 
 grpc::Status RenderServiceImpl::DescribeScene(grpc::ServerContext* context,
@@ -390,10 +475,13 @@ grpc::Status RenderServiceImpl::FindScene(const v1::FrameContext& context, std::
 }
 
 grpc::Status RenderServiceImpl::DoEchoSounder(const v1::EchoSounderRequest& request,
-                                              std::string_view field,
+                                              std::string_view field, bool prepaid,
                                               v1::EchoSounderResult* response,
                                               std::string* missing_scene_id) {
   grpc::Status status = ValidateEchoSounderRequest(request, limits_, field);
+  if (!status.ok()) return status;
+  std::shared_ptr<RequestMemoryBudget::Reservation> memory;
+  status = AdmitRequestMemory(RequestMemoryBytes(request), field, prepaid, &memory);
   if (!status.ok()) return status;
   std::shared_ptr<const Scene> scene;
   if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
@@ -407,9 +495,12 @@ grpc::Status RenderServiceImpl::DoEchoSounder(const v1::EchoSounderRequest& requ
 }
 
 grpc::Status RenderServiceImpl::DoSideScan(const v1::SideScanRequest& request,
-                                           std::string_view field, v1::SideScanResult* response,
+                                           std::string_view field, bool prepaid, v1::SideScanResult* response,
                                            std::string* missing_scene_id) {
   grpc::Status status = ValidateSideScanRequest(request, limits_, field);
+  if (!status.ok()) return status;
+  std::shared_ptr<RequestMemoryBudget::Reservation> memory;
+  status = AdmitRequestMemory(RequestMemoryBytes(request), field, prepaid, &memory);
   if (!status.ok()) return status;
   std::shared_ptr<const Scene> scene;
   if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
@@ -423,9 +514,12 @@ grpc::Status RenderServiceImpl::DoSideScan(const v1::SideScanRequest& request,
 }
 
 grpc::Status RenderServiceImpl::DoMultibeam(const v1::MultibeamRequest& request,
-                                            std::string_view field, v1::MultibeamResult* response,
+                                            std::string_view field, bool prepaid, v1::MultibeamResult* response,
                                             std::string* missing_scene_id) {
   grpc::Status status = ValidateMultibeamRequest(request, limits_, field);
+  if (!status.ok()) return status;
+  std::shared_ptr<RequestMemoryBudget::Reservation> memory;
+  status = AdmitRequestMemory(RequestMemoryBytes(request), field, prepaid, &memory);
   if (!status.ok()) return status;
   std::shared_ptr<const Scene> scene;
   if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
@@ -438,10 +532,13 @@ grpc::Status RenderServiceImpl::DoMultibeam(const v1::MultibeamRequest& request,
   return grpc::Status::OK;
 }
 
-grpc::Status RenderServiceImpl::DoCamera(const v1::CameraRequest& request, std::string_view field,
+grpc::Status RenderServiceImpl::DoCamera(const v1::CameraRequest& request, std::string_view field, bool prepaid,
                                          v1::CameraResult* response,
                                          std::string* missing_scene_id) {
   grpc::Status status = ValidateCameraRequest(request, limits_, field);
+  if (!status.ok()) return status;
+  std::shared_ptr<RequestMemoryBudget::Reservation> memory;
+  status = AdmitRequestMemory(RequestMemoryBytes(request), field, prepaid, &memory);
   if (!status.ok()) return status;
   std::shared_ptr<const Scene> scene;
   if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
@@ -469,7 +566,7 @@ grpc::Status RenderServiceImpl::RenderCamera(grpc::ServerContext* context,
   grpc::Status status = Authorize(*context);
   if (status.ok()) {
     status = RunOnWorker(context, "RenderCamera",
-                         [&] { return DoCamera(*request, "", response, nullptr); });
+                         [&] { return DoCamera(*request, "", /*prepaid=*/false, response, nullptr); });
   }
   Record("camera", status, start, 0);
   return status;
@@ -482,7 +579,7 @@ grpc::Status RenderServiceImpl::RenderSideScan(grpc::ServerContext* context,
   grpc::Status status = Authorize(*context);
   if (status.ok()) {
     status = RunOnWorker(context, "RenderSideScan",
-                         [&] { return DoSideScan(*request, "", response, nullptr); });
+                         [&] { return DoSideScan(*request, "", /*prepaid=*/false, response, nullptr); });
   }
   Record("side_scan", status, start, status.ok() ? response->rays_traced() : 0);
   return status;
@@ -495,7 +592,7 @@ grpc::Status RenderServiceImpl::RenderMultibeam(grpc::ServerContext* context,
   grpc::Status status = Authorize(*context);
   if (status.ok()) {
     status = RunOnWorker(context, "RenderMultibeam",
-                         [&] { return DoMultibeam(*request, "", response, nullptr); });
+                         [&] { return DoMultibeam(*request, "", /*prepaid=*/false, response, nullptr); });
   }
   Record("multibeam", status, start, status.ok() ? response->rays_traced() : 0);
   return status;
@@ -508,7 +605,7 @@ grpc::Status RenderServiceImpl::RenderEchoSounder(grpc::ServerContext* context,
   grpc::Status status = Authorize(*context);
   if (status.ok()) {
     status = RunOnWorker(context, "RenderEchoSounder",
-                         [&] { return DoEchoSounder(*request, "", response, nullptr); });
+                         [&] { return DoEchoSounder(*request, "", /*prepaid=*/false, response, nullptr); });
   }
   Record("echo_sounder", status, start, status.ok() ? response->rays_traced() : 0);
   return status;
@@ -519,14 +616,16 @@ grpc::Status RenderServiceImpl::DoRender(const v1::RenderRequest& request,
   std::string* missing = result->mutable_missing_scene_id();
   switch (request.sensor_case()) {
     case v1::RenderRequest::kEchoSounder:
-      return DoEchoSounder(request.echo_sounder(), "echo_sounder",
+      return DoEchoSounder(request.echo_sounder(), "echo_sounder", /*prepaid=*/true,
                            result->mutable_echo_sounder(), missing);
     case v1::RenderRequest::kSideScan:
-      return DoSideScan(request.side_scan(), "side_scan", result->mutable_side_scan(), missing);
+      return DoSideScan(request.side_scan(), "side_scan", /*prepaid=*/true, result->mutable_side_scan(),
+                        missing);
     case v1::RenderRequest::kMultibeam:
-      return DoMultibeam(request.multibeam(), "multibeam", result->mutable_multibeam(), missing);
+      return DoMultibeam(request.multibeam(), "multibeam", /*prepaid=*/true, result->mutable_multibeam(),
+                         missing);
     case v1::RenderRequest::kCamera:
-      return DoCamera(request.camera(), "camera", result->mutable_camera(), missing);
+      return DoCamera(request.camera(), "camera", /*prepaid=*/true, result->mutable_camera(), missing);
     case v1::RenderRequest::SENSOR_NOT_SET:
       break;
   }
@@ -555,7 +654,9 @@ void RenderServiceImpl::HandleStreamUpload(StreamSession* session, v1::RenderReq
     return;
   }
   if (!session->bundle) {
-    session->bundle = std::make_unique<SceneBundleAssembler>(limits_.max_scene_bundle_bytes);
+    session->bundle = std::make_unique<SceneBundleAssembler>(
+        limits_.max_scene_bundle_bytes,
+        [this, session](uint64_t total_bytes) { session->upload_memory = ReserveUpload(total_bytes); });
   }
   bool complete = false;
   grpc::Status status = SceneStatus([&] {
@@ -598,15 +699,17 @@ void RenderServiceImpl::HandleStreamUpload(StreamSession* session, v1::RenderReq
     }
   }
   session->bundle.reset();
+  session->upload_memory.Release();
   if (!status.ok()) result = StatusResult(sequence, status);
   Record("upload_scene", status, start, 0);
   session->Answer(std::move(result));
 }
 
-void RenderServiceImpl::HandleStreamFrame(StreamSession* session, v1::RenderRequest request) {
+void RenderServiceImpl::HandleStreamFrame(StreamSession* session, v1::RenderRequest request,
+                                          std::shared_ptr<RequestMemoryBudget::Reservation> memory) {
   const Clock::time_point start = Clock::now();
   auto owned = std::make_shared<v1::RenderRequest>(std::move(request));
-  auto task = [this, session, owned, start] {
+  auto task = [this, session, owned, start, memory] {
     v1::RenderResult result;
     result.set_sequence(owned->sequence());
     RenderStopCondition stop;
@@ -625,7 +728,7 @@ void RenderServiceImpl::HandleStreamFrame(StreamSession* session, v1::RenderRequ
       result.clear_missing_scene_id();
     }
     Record(SensorName(*owned), status, start, RaysTraced(result));
-    session->Answer(std::move(result));
+    session->Answer(std::move(result), memory);
   };
   const uint64_t sequence = owned->sequence();
   const bool queued = pool_->Submit(std::move(task), [&] {
@@ -673,7 +776,17 @@ grpc::Status RenderServiceImpl::RenderStream(
     if (request.has_scene_upload()) {
       HandleStreamUpload(&session, std::move(request));
     } else {
-      HandleStreamFrame(&session, std::move(request));
+      // The frame's memory is promised before the stream reads on: while requests in
+      // flight hold the budget, the stream waits, and flow control holds the client back.
+      std::shared_ptr<RequestMemoryBudget::Reservation> memory;
+      const grpc::Status admitted = request_memory_->ReserveWaiting(
+          StreamFrameBytes(request),
+          [&] { return session.cancelled.load() || draining() || context->IsCancelled(); }, &memory);
+      if (admitted.ok()) {
+        HandleStreamFrame(&session, std::move(request), std::move(memory));
+      } else {
+        session.Answer(StatusResult(request.sequence(), admitted));
+      }
     }
     request.Clear();
   }

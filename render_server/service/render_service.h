@@ -14,6 +14,14 @@
 // it answers NOT_FOUND with missing_scene_id, and the client uploads the bundle
 // (UploadScene, or SceneUploadChunk messages on the stream).
 //
+// Memory (memory is admitted before it is allocated): the service has one ceiling,
+// memory_limit_bytes (render_server --memory-limit-mb), split into the scene budget
+// (the scene store: held scenes, builds and uploads in progress) and the request memory
+// (request_memory.h: every frame's result and scratch, reserved from its validated spec
+// before it is rendered), less what the process held when the service started. Every
+// reservation is also checked against the process's actual use (MemoryCeiling), so work
+// is refused (RESOURCE_EXHAUSTED) before the process could be killed.
+//
 // Thread safety: handlers run concurrently; scenes are shared read-only.
 #pragma once
 
@@ -27,8 +35,10 @@
 
 #include "bathyray/v1/render_service.grpc.pb.h"
 #include "render_server/camera/camera_context_pool.h"
+#include "render_server/scene/process_memory.h"
 #include "render_server/scene/scene_store.h"
 #include "render_server/service/render_worker_pool.h"
+#include "render_server/service/request_memory.h"
 #include "render_server/service/service_limits.h"
 
 namespace bathyray {
@@ -53,8 +63,11 @@ struct RenderServiceOptions {
   size_t max_queued = 256;
   // Requests read from one stream and not yet answered.
   size_t stream_window = 32;
-  // Memory bound of the scene cache (least recently used scenes are evicted).
-  uint64_t scene_cache_bytes = 4ull << 30;
+  // The process's memory ceiling; 0: DefaultMemoryLimitBytes() (process_memory.h).
+  uint64_t memory_limit_bytes = 0;
+  // Memory bound of the scene cache (least recently used scenes are evicted), part of
+  // the ceiling; 0: half of memory_limit_bytes, at most 4 GiB.
+  uint64_t scene_cache_bytes = 0;
   // Non-empty: every RenderService call must carry "authorization: Bearer <token>".
   std::string token;
   // Optional; must outlive the service.
@@ -64,7 +77,9 @@ struct RenderServiceOptions {
 class RenderServiceImpl final : public v1::RenderService::Service {
  public:
   // Loads and compiles the camera shaders: throws ShaderError (a broken or missing
-  // shader, by file and line) or std::runtime_error (no OSMesa context).
+  // shader, by file and line) or std::runtime_error (no OSMesa context);
+  // std::invalid_argument when the memory limit leaves too little for requests after
+  // the scene budget and the process's own memory.
   explicit RenderServiceImpl(const RenderServiceOptions& options);
   RenderServiceImpl(std::filesystem::path terrains_dir, ServiceLimits limits,
                     const CameraServiceOptions& camera = {});
@@ -99,6 +114,9 @@ class RenderServiceImpl final : public v1::RenderService::Service {
   bool draining() const { return draining_.load(); }
 
   const ServiceLimits& limits() const { return limits_; }
+  const MemoryCeiling& memory_ceiling() const { return *ceiling_; }
+  const SceneStore& scenes() const { return scenes_; }
+  const RequestMemoryBudget& request_memory() const { return *request_memory_; }
   const RenderWorkerPool& pool() const { return *pool_; }
 
  private:
@@ -108,14 +126,27 @@ class RenderServiceImpl final : public v1::RenderService::Service {
   grpc::Status Authorize(const grpc::ServerContext& context) const;
   grpc::Status DoLoadScene(v1::SceneDescription scene, const std::string& expected_id,
                            v1::SceneInfo* response);
+  // prepaid: the request's memory was reserved when it was read (a stream's frame);
+  // otherwise it is reserved here, after validation.
   grpc::Status DoEchoSounder(const v1::EchoSounderRequest& request, std::string_view field,
-                             v1::EchoSounderResult* response, std::string* missing_scene_id);
-  grpc::Status DoSideScan(const v1::SideScanRequest& request, std::string_view field,
+                             bool prepaid, v1::EchoSounderResult* response,
+                             std::string* missing_scene_id);
+  grpc::Status DoSideScan(const v1::SideScanRequest& request, std::string_view field, bool prepaid,
                           v1::SideScanResult* response, std::string* missing_scene_id);
   grpc::Status DoMultibeam(const v1::MultibeamRequest& request, std::string_view field,
-                           v1::MultibeamResult* response, std::string* missing_scene_id);
-  grpc::Status DoCamera(const v1::CameraRequest& request, std::string_view field,
+                           bool prepaid, v1::MultibeamResult* response,
+                           std::string* missing_scene_id);
+  grpc::Status DoCamera(const v1::CameraRequest& request, std::string_view field, bool prepaid,
                         v1::CameraResult* response, std::string* missing_scene_id);
+  // OK when bytes for the request at `field` are admitted: prepaid only checks that they
+  // fit at all, else they are reserved into *held.
+  grpc::Status AdmitRequestMemory(uint64_t bytes, std::string_view field, bool prepaid,
+                                  std::shared_ptr<RequestMemoryBudget::Reservation>* held);
+  // A stream frame's memory, reserved before it is read on: its estimate when valid, a
+  // reply's when not (its worker answers the error).
+  uint64_t StreamFrameBytes(const v1::RenderRequest& request) const;
+  // Reserves an upload's assembly (the bundle and its parsed copy) from the scene budget.
+  SceneStore::Reservation ReserveUpload(uint64_t total_bytes);
   // The scene a frame names, or NOT_FOUND naming the field (and *missing_scene_id set).
   grpc::Status FindScene(const v1::FrameContext& context, std::string_view field,
                          std::shared_ptr<const Scene>* scene,
@@ -127,7 +158,8 @@ class RenderServiceImpl final : public v1::RenderService::Service {
   grpc::Status RunOnWorker(grpc::ServerContext* context, const char* rpc, Body&& body);
   // One stream request (a frame or an upload slice), answered into the session.
   void HandleStreamUpload(StreamSession* session, v1::RenderRequest request);
-  void HandleStreamFrame(StreamSession* session, v1::RenderRequest request);
+  void HandleStreamFrame(StreamSession* session, v1::RenderRequest request,
+                         std::shared_ptr<RequestMemoryBudget::Reservation> memory);
   // Runs body, turning any exception into INTERNAL with a logged request id.
   template <typename Body>
   grpc::Status Guard(const char* rpc, Body&& body);
@@ -139,9 +171,11 @@ class RenderServiceImpl final : public v1::RenderService::Service {
   std::string token_;
   size_t stream_window_;
   ServerMetrics* metrics_;
+  std::unique_ptr<MemoryCeiling> ceiling_;
   SceneStore scenes_;
   std::unique_ptr<CameraContextPool> cameras_;
   std::unique_ptr<RenderWorkerPool> pool_;
+  std::unique_ptr<RequestMemoryBudget> request_memory_;
   std::atomic<uint64_t> next_request_id_{1};
   std::atomic<bool> draining_{false};
   std::mutex sessions_mutex_;

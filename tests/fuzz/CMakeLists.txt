@@ -99,6 +99,7 @@ add_library(fuzz_server STATIC
   ${BATHYRAY_ROOT}/render_server/scene/terrain_loader.cpp
   ${BATHYRAY_ROOT}/render_server/scene/material_map.cpp
   ${BATHYRAY_ROOT}/render_server/scene/scene_builder.cpp
+  ${BATHYRAY_ROOT}/render_server/scene/scene_memory_estimate.cpp
   ${BATHYRAY_ROOT}/render_server/scene/scene.cpp
   ${BATHYRAY_ROOT}/render_server/scene/embree_scene.cpp
   ${BATHYRAY_ROOT}/render_server/service/request_validation.cpp
@@ -111,7 +112,8 @@ target_link_libraries(fuzz_server PUBLIC fuzz_proto embree CGAL::CGAL opencv_cor
 
 set(BATHYRAY_FUZZ_TARGETS
   fuzz_render_request fuzz_scene_description fuzz_message_file
-  fuzz_esri_ascii fuzz_png_heightmap fuzz_png_sidecar fuzz_xyz_soundings fuzz_obj fuzz_ply fuzz_off)
+  fuzz_esri_ascii fuzz_png_heightmap fuzz_png_sidecar fuzz_xyz_soundings fuzz_obj fuzz_ply fuzz_off
+  fuzz_scene_memory_estimate)
 foreach(target ${BATHYRAY_FUZZ_TARGETS})
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE fuzz_server)

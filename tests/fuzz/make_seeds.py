@@ -185,3 +185,11 @@ SCENES = {
 }
 for name, text in SCENES.items():
     encode("fuzz_scene_description", name, "bathyray.v1.SceneDescription", "bathyray/v1/scene.proto", text)
+
+
+# ---- scene memory estimate: a format byte (0 asc, 1 png, 2 xyz, 3 obj, 4 ply, 5 off),
+# then the file; the other targets' seeds of each format.
+for index, target in enumerate(["fuzz_esri_ascii", "fuzz_png_heightmap", "fuzz_xyz_soundings",
+                                "fuzz_obj", "fuzz_ply", "fuzz_off"]):
+    for seed in sorted((CORPUS / target).iterdir())[:2]:
+        write("fuzz_scene_memory_estimate", f"{index}_{seed.name}", bytes([index]) + seed.read_bytes())

@@ -9,6 +9,7 @@
 namespace bathyray {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 TEST(MessageFileTest, YamlMapsOntoProtoFields) {
@@ -70,6 +71,43 @@ TEST(MessageFileTest, EmptyAndMissingFiles) {
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("e.yaml: file is empty")));
   EXPECT_THAT([&] { LoadMessageFile("/nonexistent/x.yaml", &spec); },
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("/nonexistent/x.yaml")));
+}
+
+// "Billion laughs": each level names the one below ten times, so eight short lines
+// would expand to 10^8 copies. The expansion is capped near four times the file.
+TEST(MessageFileTest, AliasExpansionIsBounded) {
+  std::string yaml = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 8; ++level) {
+    const std::string below = "*a" + std::to_string(level - 1);
+    yaml += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [" + below;
+    for (int i = 1; i < 10; ++i) yaml += ", " + below;
+    yaml += "]\n";
+  }
+  v1::VehicleSpec spec;
+  EXPECT_THAT([&] { ParseMessageText(yaml, "laughs.yaml", &spec); },
+              ::testing::ThrowsMessage<std::runtime_error>(AllOf(HasSubstr("laughs.yaml: line"),
+                                                                 HasSubstr("MiB of fields"))));
+}
+
+TEST(MessageFileTest, DeepNestingIsRefusedNamingTheLimit) {
+  v1::VehicleSpec spec;
+  const std::string json = "{\"name\": " + std::string(100, '[') + std::string(100, ']') + "}";
+  EXPECT_THAT([&] { ParseMessageText(json, "deep.json", &spec); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("deep.json: nested deeper than 64 levels")));
+  std::string yaml = "name:";
+  for (int i = 0; i < 100; ++i) yaml += "\n" + std::string(2 * i + 2, ' ') + "- ";
+  yaml += "x\n";
+  EXPECT_THAT([&] { ParseMessageText(yaml, "deep.yaml", &spec); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("nested deeper than 64 levels")));
+}
+
+TEST(MessageFileTest, OversizedFileIsRefusedBeforeParsing) {
+  v1::VehicleSpec spec;
+  const std::string text = "name: " + std::string(kMaxMessageFileBytes, 'x');
+  EXPECT_THAT([&] { ParseMessageText(text, "big.yaml", &spec); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("big.yaml: " + std::to_string(text.size()) +
+                                                                     " bytes; a scenario, vehicle or spec file may "
+                                                                     "have at most 8 MiB")));
 }
 
 }  // namespace

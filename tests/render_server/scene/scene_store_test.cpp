@@ -29,6 +29,12 @@ uint64_t MemoryOf(const v1::SceneDescription& scene) {
   return probe.Load(scene)->memory_bytes();
 }
 
+// What a build reserves before it parses (the store admits the peak, then holds less).
+uint64_t PeakOf(const v1::SceneDescription& scene) {
+  const SceneMemoryEstimate estimate = EstimateSceneMemory(scene, 0);
+  return std::max(estimate.build_bytes, estimate.held_bytes);
+}
+
 // Ids passed to the eviction listener, in order.
 struct EvictionLog {
   std::vector<std::string> ids;
@@ -101,7 +107,9 @@ TEST(SceneStoreTest, LoadOfHeldSceneTouchesIt) {
 
 TEST(SceneStoreTest, ByteBudgetIsRespectedAfterEveryLoad) {
   const uint64_t one = MemoryOf(Flat(10.0));
-  const uint64_t budget = one * 5 / 2;  // room for two
+  // Room for two held scenes, and for one held beside the next one's build.
+  const uint64_t budget = std::max(one * 5 / 2, one + PeakOf(Flat(10.0)));
+  ASSERT_LT(budget, 3 * one);
   SceneStore store("", 100, budget);
   EvictionLog log;
   log.Attach(&store);
@@ -124,7 +132,9 @@ TEST(SceneStoreTest, MixedSizesEvictAsManyAsNeeded) {
   const uint64_t small = MemoryOf(Flat(10.0, 9));
   const uint64_t large = MemoryOf(Flat(10.0, 33));
   ASSERT_GT(large, 3 * small);
-  SceneStore store("", 100, large + small);
+  // Room for the large one's build beside one small scene.
+  SceneStore store("", 100, PeakOf(Flat(4.0, 33)) + small);
+  ASSERT_GT(PeakOf(Flat(4.0, 33)), large);
   EvictionLog log;
   log.Attach(&store);
   const std::string s1 = store.Load(Flat(1.0, 9))->id();
@@ -149,11 +159,11 @@ TEST(SceneStoreTest, SceneLargerThanTheBudgetIsRefusedWithoutEvicting) {
     store.Load(Flat(10.0, 33));
     ADD_FAILURE() << "a scene larger than the budget was accepted";
   } catch (const SceneStoreFull& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("needs " + std::to_string(large) + " bytes"), std::string::npos)
-        << message;
-    EXPECT_NE(message.find("budget of " + std::to_string(2 * one) + " bytes"), std::string::npos)
-        << message;
+    // Refused from its estimate, before it was parsed.
+    EXPECT_EQ(std::string(e.what()), "flat.asc: 33 x 33 cells need about " + FormatBytes(PeakOf(Flat(10.0, 33))) +
+                                         " to build; the scene budget is " + FormatBytes(2 * one) +
+                                         " (--scene-cache-mb)");
+    EXPECT_GT(PeakOf(Flat(10.0, 33)), large);
   }
   EXPECT_TRUE(log.ids.empty());
   EXPECT_NE(store.Find(a), nullptr);
@@ -278,6 +288,118 @@ TEST(SceneStoreTest, ConcurrentLoadsOfAFailingSceneAllSeeTheError) {
 TEST(SceneStoreTest, ZeroLimitsAreRefused) {
   EXPECT_THROW(SceneStore("", 0), std::invalid_argument);
   EXPECT_THROW(SceneStore("", 1, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace bathyray
+
+namespace bathyray {
+namespace {
+
+// A PNG of signature, IHDR and IEND only: it has a size but cannot be decoded, so a
+// refusal that names its size proves that nothing tried to decode it first.
+std::string HeaderOnlyPng(uint32_t width, uint32_t height) {
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  const auto be32 = [&png](uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<char>((v >> shift) & 0xff));
+  };
+  be32(13);
+  png += "IHDR";
+  be32(width);
+  be32(height);
+  png += std::string("\x10\x00\x00\x00\x00", 5);  // 16-bit greyscale
+  be32(0);
+  be32(0);
+  png += "IEND";
+  be32(0);
+  return png;
+}
+
+TEST(SceneStoreAdmissionTest, SceneOverTheBudgetIsRefusedFromItsHeaderBeforeParsing) {
+  SceneStore store("", 4, 4ull << 30);
+  v1::SceneDescription scene;
+  scene.mutable_terrain()->mutable_file()->set_name("big.png");
+  scene.mutable_terrain()->mutable_file()->set_content(HeaderOnlyPng(10000, 10000));
+  scene.mutable_terrain()->mutable_file()->set_sidecar_content("cell_size_m: 1\nelevation_scale_m: 0.01\n");
+  try {
+    store.Load(scene);
+    ADD_FAILURE() << "a 10000 x 10000 heightmap was admitted into 4 GiB";
+  } catch (const SceneStoreFull& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("big.png: 10000 x 10000 cells need about ", 0), 0u) << message;
+    EXPECT_NE(message.find(" GiB to build; the scene budget is 4.0 GiB (--scene-cache-mb)"), std::string::npos)
+        << message;
+  }
+  EXPECT_EQ(store.bytes_reserved(), 0u);
+  EXPECT_EQ(store.size(), 0u);
+}
+
+TEST(SceneStoreAdmissionTest, ReservationsAndHeldScenesShareTheBudget) {
+  const uint64_t budget = 64ull << 20;
+  SceneStore store("", 8, budget);
+  SceneStore::Reservation first = store.Reserve(budget / 2, "upload A");
+  SceneStore::Reservation second = store.Reserve(budget / 4, "upload B");
+  EXPECT_EQ(store.bytes_reserved(), budget / 4 * 3);
+  try {
+    store.Reserve(budget / 2, "upload C needs about 32.0 MiB to assemble");
+    ADD_FAILURE() << "reservations added up past the budget";
+  } catch (const SceneStoreFull& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "upload C needs about 32.0 MiB to assemble, but 48.0 MiB of the scene budget of 64.0 MiB "
+              "(--scene-cache-mb) is promised to uploads and builds in progress; try again when they are done");
+  }
+  first.Release();
+  EXPECT_EQ(store.bytes_reserved(), budget / 4);
+  SceneStore::Reservation third = store.Reserve(budget / 2, "upload C");
+  // A moved reservation is returned once.
+  SceneStore::Reservation moved = std::move(third);
+  EXPECT_EQ(store.bytes_reserved(), budget / 4 * 3);
+  moved = SceneStore::Reservation();
+  second.Release();
+  EXPECT_EQ(store.bytes_reserved(), 0u);
+  EXPECT_THROW(store.Reserve(budget + 1, "too big"), SceneStoreFull);
+}
+
+TEST(SceneStoreAdmissionTest, ReservationEvictsHeldScenesButNotOtherReservations) {
+  SceneStore store("", 8, 64ull << 20);
+  const std::string held = store.Load(Flat(12.0, 33))->id();
+  ASSERT_GT(store.bytes_held(), 0u);
+  EvictionLog log;
+  log.Attach(&store);
+  SceneStore::Reservation upload = store.Reserve(store.max_bytes() - store.bytes_held() / 2, "upload");
+  EXPECT_EQ(log.ids, std::vector<std::string>{held});
+  EXPECT_EQ(store.bytes_held(), 0u);
+  EXPECT_THROW(store.Load(Flat(13.0, 33)), SceneStoreFull) << "the upload holds the room";
+  upload.Release();
+  EXPECT_NE(store.Load(Flat(13.0, 33)), nullptr);
+  EXPECT_EQ(store.bytes_reserved(), 0u) << "the build's reservation became the held scene";
+}
+
+TEST(SceneStoreAdmissionTest, CameraContextsAreCountedInTheHeldScene) {
+  SceneStoreOptions options;
+  options.camera_contexts = 2;
+  SceneStore with_camera("", 8, 1ull << 30, options);
+  SceneStore without("", 8, 1ull << 30);
+  const auto scene = with_camera.Load(Flat(12.0, 33));
+  without.Load(Flat(12.0, 33));
+  EXPECT_EQ(without.bytes_held(), scene->memory_bytes());
+  EXPECT_GT(with_camera.bytes_held(), scene->memory_bytes());
+}
+
+TEST(SceneStoreAdmissionTest, CeilingRefusesWhatTheProcessCannotHold) {
+  const MemoryCeiling ceiling(ReadProcessMemory().resident_bytes + (1u << 20));
+  SceneStoreOptions options;
+  options.ceiling = &ceiling;
+  SceneStore store("", 8, 1ull << 30, options);
+  try {
+    store.Reserve(64u << 20, "upload needs about 64.0 MiB");
+    ADD_FAILURE() << "the ceiling admitted 64 MiB with 1 MiB to spare";
+  } catch (const SceneStoreFull& e) {
+    EXPECT_NE(std::string(e.what()).find("upload needs about 64.0 MiB, but the server uses "), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("(--memory-limit-mb)"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(store.bytes_reserved(), 0u);
 }
 
 }  // namespace
