@@ -101,6 +101,9 @@ std::unique_ptr<RenderConnection> RenderConnection::Open(const std::string& serv
   connection->token_ = security.token_file.empty() ? std::string() : LoadToken(security.token_file);
   if (servers.empty()) {
     RenderServerOptions options;  // in-process only
+    options.scene_budget_name =
+        "the embedded service's: half its memory, at most 4 GiB; for more, --server a render_server "
+        "with a larger --scene-cache-mb";
     connection->embedded_ = std::make_unique<RenderServer>(options);
     connection->channel_ = connection->embedded_->InProcessChannel();
     connection->description_ = "embedded render service";

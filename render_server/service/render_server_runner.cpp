@@ -33,6 +33,7 @@ RenderServiceOptions ServiceOptions(const RenderServerOptions& options, ServerMe
   service.stream_window = options.stream_window;
   service.memory_limit_bytes = options.memory_limit_bytes;
   service.scene_cache_bytes = options.scene_cache_bytes;
+  service.scene_budget_name = options.scene_budget_name;
   service.token = LoadToken(options.security.token_file);
   service.metrics = metrics;
   // One GL context per worker unless told otherwise.

@@ -35,6 +35,8 @@ struct RenderServerOptions {
   uint64_t memory_limit_bytes = 0;
   // The scene budget, part of the ceiling (--scene-cache-mb); 0: half of it, <= 4 GiB.
   uint64_t scene_cache_bytes = 0;
+  // How the scene budget is set, named in its errors (render_service.h).
+  std::string scene_budget_name = "--scene-cache-mb";
   // "host:port" of the Prometheus /metrics endpoint; empty: none.
   std::string metrics_address;
   // TLS and the shared token (server_security.h).

@@ -190,6 +190,7 @@ SceneStoreOptions StoreOptions(const RenderServiceOptions& options, const Memory
   SceneStoreOptions store;
   store.camera_contexts = options.camera.gl_contexts > 0 ? options.camera.gl_contexts : 2;
   store.ceiling = ceiling;
+  store.budget_name = options.scene_budget_name;
   return store;
 }
 

@@ -68,6 +68,8 @@ struct RenderServiceOptions {
   // Memory bound of the scene cache (least recently used scenes are evicted), part of
   // the ceiling; 0: half of memory_limit_bytes, at most 4 GiB.
   uint64_t scene_cache_bytes = 0;
+  // How the scene budget is set, named in its errors.
+  std::string scene_budget_name = "--scene-cache-mb";
   // Non-empty: every RenderService call must carry "authorization: Bearer <token>".
   std::string token;
   // Optional; must outlive the service.
