@@ -80,15 +80,6 @@ std::array<unsigned char, SHA256_DIGEST_LENGTH> Sha256(std::string_view text) {
   return digest;
 }
 
-bool StartsWithBearer(std::string_view value) {
-  constexpr std::string_view kScheme = "bearer ";
-  if (value.size() < kScheme.size()) return false;
-  for (size_t i = 0; i < kScheme.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(value[i])) != kScheme[i]) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 std::string ReadPemCertificates(std::string_view option, const std::string& file) {
@@ -185,23 +176,40 @@ std::shared_ptr<grpc::ServerCredentials> MakeServerCredentials(const ServerSecur
   return grpc::SslServerCredentials(ssl);
 }
 
-std::string LoadToken(const std::string& token_file) {
+std::string LoadToken(const std::string& token_file, std::string_view option) {
   if (token_file.empty()) return "";
-  const std::string contents = ReadFile("token_file", token_file);
+  const std::string contents = ReadFile(option, token_file);
   const size_t begin = contents.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) Fail("token_file", token_file, "empty token");
+  if (begin == std::string::npos) Fail(option, token_file, "empty token");
   const size_t end = contents.find_last_not_of(" \t\r\n") + 1;
   std::string token = contents.substr(begin, end - begin);
   for (size_t i = 0; i < token.size(); ++i) {
     if (!IsTokenChar(token[i])) {
       char code[8];
       std::snprintf(code, sizeof code, "0x%02X", static_cast<unsigned char>(token[i]));
-      Fail("token_file", token_file,
+      Fail(option, token_file,
            "token character " + std::to_string(i) + " is " + code +
                "; a token is one word of printable ASCII (0x21..0x7E)");
     }
   }
   return token;
+}
+
+bool TokenMatches(std::string_view given, std::string_view expected) {
+  const auto given_digest = Sha256(given);
+  const auto expected_digest = Sha256(expected);
+  return CRYPTO_memcmp(given_digest.data(), expected_digest.data(), expected_digest.size()) == 0;
+}
+
+std::optional<std::string_view> BearerToken(std::string_view authorization) {
+  constexpr std::string_view kScheme = "bearer ";
+  if (authorization.size() < kScheme.size()) return std::nullopt;
+  for (size_t i = 0; i < kScheme.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(authorization[i])) != kScheme[i]) {
+      return std::nullopt;
+    }
+  }
+  return authorization.substr(kScheme.size());
 }
 
 grpc::Status CheckToken(const grpc::ServerContextBase& context, const std::string& expected_token) {
@@ -211,13 +219,11 @@ grpc::Status CheckToken(const grpc::ServerContextBase& context, const std::strin
   if (first == last) {
     return grpc::Status(grpc::StatusCode::UNAUTHENTICATED, "missing authorization metadata");
   }
-  const auto expected = Sha256(expected_token);
   bool valid = false;
   for (auto it = first; it != last; ++it) {
-    const std::string_view value(it->second.data(), it->second.size());
-    if (!StartsWithBearer(value)) continue;
-    const auto given = Sha256(value.substr(7));
-    valid |= CRYPTO_memcmp(given.data(), expected.data(), expected.size()) == 0;
+    const std::optional<std::string_view> given =
+        BearerToken(std::string_view(it->second.data(), it->second.size()));
+    if (given) valid |= TokenMatches(*given, expected_token);
   }
   if (!valid) return grpc::Status(grpc::StatusCode::UNAUTHENTICATED, "invalid token");
   return grpc::Status::OK;

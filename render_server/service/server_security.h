@@ -7,10 +7,12 @@
 // The token works over plain TCP too, but there it travels in clear: use it with TLS
 // outside a trusted network. The in-process channel of the embedded service needs none.
 //
-// Thread safety: CheckToken may be called concurrently; the rest are start-up calls.
+// Thread safety: CheckToken, TokenMatches and BearerToken may be called concurrently;
+// the rest are start-up calls.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -37,10 +39,20 @@ struct ServerSecurityOptions {
 std::shared_ptr<grpc::ServerCredentials> MakeServerCredentials(const ServerSecurityOptions& options);
 
 // The token in token_file, surrounding whitespace trimmed; "" when token_file is "".
-// Throws std::runtime_error naming the file when it is missing, unreadable, empty after
-// trimming, or holds a character that cannot go in a gRPC header (outside printable
-// ASCII 0x21..0x7E, so also inner spaces and line breaks).
-std::string LoadToken(const std::string& token_file);
+// Throws std::runtime_error "OPTION 'FILE': problem" when it is missing, unreadable,
+// empty after trimming, or holds a character that cannot go in a gRPC header (outside
+// printable ASCII 0x21..0x7E, so also inner spaces and line breaks). `option` names the
+// file's flag in that message.
+std::string LoadToken(const std::string& token_file, std::string_view option = "token_file");
+
+// Whether `given` is `expected`, in the same time whatever their lengths or contents
+// (SHA-256 of both, then CRYPTO_memcmp), so a caller cannot guess the token a byte at a
+// time. Shared by CheckToken and the HTTP endpoints (http_endpoint.h).
+bool TokenMatches(std::string_view given, std::string_view expected);
+
+// The credentials of an authorization value "Bearer <token>" (scheme case-insensitive,
+// RFC 6750 §2.1); nullopt for any other scheme.
+std::optional<std::string_view> BearerToken(std::string_view authorization);
 
 // OK when expected_token is "" or the call carries "authorization: Bearer
 // <expected_token>" (scheme case-insensitive); else UNAUTHENTICATED with "missing
