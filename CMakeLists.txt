@@ -35,7 +35,7 @@ find_package(Threads REQUIRED)
 find_package(Coin CONFIG REQUIRED)
 find_package(assimp REQUIRED)
 find_package(pugixml REQUIRED)
-find_package(civetweb CONFIG REQUIRED)  # the browser console (dynamics_client run --ui-port)
+find_package(civetweb CONFIG REQUIRED)  # the browser console (run --ui-port) and /metrics
 find_program(BATHYRAY_PROTOC protoc REQUIRED)
 find_program(BATHYRAY_GRPC_CPP_PLUGIN grpc_cpp_plugin REQUIRED)
 

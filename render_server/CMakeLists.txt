@@ -12,7 +12,7 @@ target_link_libraries(bathyray_render_server
   PUBLIC bathyray::proto embree grpc++_reflection
   PRIVATE CGAL::CGAL opencv_core opencv_imgcodecs yaml-cpp Threads::Threads bathyray::warnings
           PkgConfig::OSMESA opencv_imgproc opencv_calib3d
-          prometheus-cpp::core prometheus-cpp::pull OpenSSL::Crypto)
+          prometheus-cpp::core civetweb::civetweb OpenSSL::SSL OpenSSL::Crypto)
 # Camera shaders are read at start-up; the default is the source tree's shaders/ folder
 # (render_server --shaders DIR overrides it).
 target_compile_definitions(bathyray_render_server

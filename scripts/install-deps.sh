@@ -23,7 +23,7 @@ PACKAGES=(
   libcoin-dev                         # VRML97 worlds of NEPTUNE (dynamics_client import)
   libassimp-dev                       # MilkShape .ms3d and other meshes of SubSim
   libpugixml-dev                      # SubSim XML files
-  libcivetweb-dev                     # browser console: HTTP + WebSocket (run --ui-port)
+  libcivetweb-dev                     # HTTP + WebSocket: browser console (run --ui-port), /metrics
   chromium curl                       # browser console tests (headless, tests/ui)
 )
 

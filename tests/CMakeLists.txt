@@ -41,9 +41,9 @@ endfunction()
 
 bathyray_add_test_binary(proto_tests proto bathyray::proto)
 bathyray_add_test_binary(render_server_tests render_server bathyray::render_server
-  CGAL::CGAL opencv_core opencv_imgcodecs bathyray_grpc_std_stubs OpenSSL::Crypto)
+  CGAL::CGAL opencv_core opencv_imgcodecs bathyray_grpc_std_stubs OpenSSL::SSL OpenSSL::Crypto)
 bathyray_add_test_binary(dynamics_client_tests dynamics_client bathyray::dynamics_client
-  bathyray::render_server opencv_core opencv_imgcodecs OpenSSL::Crypto)
+  bathyray::render_server opencv_core opencv_imgcodecs OpenSSL::SSL OpenSSL::Crypto)
 
 add_test(NAME e2e.remote_equals_embedded
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/remote_equals_embedded.sh
@@ -75,6 +75,12 @@ add_test(NAME e2e.soak
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/soak.sh
           $<TARGET_FILE:render_server> $<TARGET_FILE:load_bench>)
 set_tests_properties(e2e.soak PROPERTIES TIMEOUT 300)
+
+# render_server's /metrics flags: loopback by default, the token, --metrics-listen, and
+# TLS served or refused (never plain HTTP instead).
+add_test(NAME e2e.metrics_security
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/metrics_security.sh $<TARGET_FILE:render_server>)
+set_tests_properties(e2e.metrics_security PROPERTIES TIMEOUT 120)
 
 # The control port in lock-step: example_controller (another process) holds depth and
 # flies waypoints from the port's sensors; two runs give identical trajectories.

@@ -45,10 +45,16 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   int metrics_port = -1;
-  app.add_option("--metrics-port", metrics_port,
-                 "serve Prometheus metrics on http://HOST:PORT/metrics (HOST of --listen; "
-                 "0 picks a free port)")
-      ->check(CLI::Range(0, 65535));
+  std::string metrics_listen;
+  CLI::Option* metrics_port_option =
+      app.add_option("--metrics-port", metrics_port,
+                     "serve Prometheus metrics on http://127.0.0.1:PORT/metrics (loopback "
+                     "only; 0 picks a free port); with --token-file it needs 'Authorization: "
+                     "Bearer TOKEN', with --tls-cert it is HTTPS")
+          ->check(CLI::Range(0, 65535));
+  app.add_option("--metrics-listen", metrics_listen,
+                 "like --metrics-port on HOST:PORT (0.0.0.0:PORT for a Prometheus on the LAN)")
+      ->excludes(metrics_port_option);
   app.add_option("--tls-cert", options.security.tls_cert_file, "PEM server certificate (TLS)")
       ->check(CLI::ExistingFile);
   app.add_option("--tls-key", options.security.tls_key_file, "PEM private key of --tls-cert")
@@ -96,7 +102,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string host = options.listen_address.substr(0, options.listen_address.rfind(':'));
-  if (metrics_port >= 0) options.metrics_address = host + ":" + std::to_string(metrics_port);
+  // Loopback unless --metrics-listen says otherwise (before, it followed --listen's host).
+  if (metrics_port >= 0) options.metrics_address = "127.0.0.1:" + std::to_string(metrics_port);
+  if (!metrics_listen.empty()) options.metrics_address = metrics_listen;
 
   // Signals are taken by a dedicated thread so that shutdown runs outside a handler.
   sigset_t signals;
@@ -115,8 +123,8 @@ int main(int argc, char** argv) {
   std::printf("render_server: listening on %s:%d (%d render workers)\n", host.c_str(),
               server->port(), server->service().pool().threads());
   if (server->metrics_port() > 0) {
-    std::printf("render_server: metrics on http://%s:%d/metrics\n", host.c_str(),
-                server->metrics_port());
+    std::printf("render_server: metrics on %s%s\n", server->metrics_url().c_str(),
+                options.security.token_file.empty() ? "" : " (bearer token of --token-file)");
   }
   std::fflush(stdout);
   if (!port_file.empty()) {

@@ -43,10 +43,24 @@ RenderServiceOptions ServiceOptions(const RenderServerOptions& options, ServerMe
   return service;
 }
 
+// /metrics takes the gRPC service's token and TLS files.
+HttpEndpointOptions MetricsEndpoint(const RenderServerOptions& options) {
+  HttpEndpointOptions endpoint;
+  endpoint.address = options.metrics_address;
+  if (endpoint.address.empty()) return endpoint;
+  endpoint.token = LoadToken(options.security.token_file);
+  endpoint.tls_cert_file = options.security.tls_cert_file;
+  endpoint.tls_key_file = options.security.tls_key_file;
+  endpoint.tls_client_ca_file = options.security.tls_client_ca_file;
+  endpoint.served = "/metrics";
+  endpoint.address_flag = "--metrics-port/--metrics-listen";
+  return endpoint;
+}
+
 }  // namespace
 
 RenderServer::RenderServer(const RenderServerOptions& options)
-    : metrics_(std::make_unique<ServerMetrics>(options.metrics_address)),
+    : metrics_(std::make_unique<ServerMetrics>(MetricsEndpoint(options))),
       service_(std::make_unique<RenderServiceImpl>(ServiceOptions(options, metrics_.get()))),
       // Large enough for the largest camera frame the limits allow.
       max_message_bytes_(static_cast<int>(std::min<uint64_t>(
@@ -86,6 +100,8 @@ RenderServer::RenderServer(const RenderServerOptions& options)
 }
 
 int RenderServer::metrics_port() const { return metrics_->port(); }
+
+std::string RenderServer::metrics_url() const { return metrics_->url(); }
 
 RenderServer::~RenderServer() { Shutdown(); }
 

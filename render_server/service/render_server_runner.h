@@ -32,7 +32,9 @@ struct RenderServerOptions {
   // Requests read from one stream and not yet answered.
   size_t stream_window = 32;
   uint64_t scene_cache_bytes = 4ull << 30;
-  // "host:port" of the Prometheus /metrics endpoint; empty: none.
+  // "HOST:PORT", or "PORT" for 127.0.0.1:PORT, of the Prometheus GET /metrics endpoint;
+  // empty: none. It takes the service's security below: the token as "Authorization:
+  // Bearer", and HTTPS with the same certificate, key and client CA (http_endpoint.h).
   std::string metrics_address;
   // TLS and the shared token (server_security.h).
   ServerSecurityOptions security;
@@ -42,8 +44,8 @@ struct RenderServerOptions {
 
 class RenderServer {
  public:
-  // Throws std::runtime_error when the address cannot be bound or a TLS/token file is
-  // unusable (naming it).
+  // Throws std::runtime_error when an address cannot be bound, a TLS/token file is
+  // unusable (naming it), or /metrics would need TLS that civetweb cannot do.
   explicit RenderServer(const RenderServerOptions& options);
   ~RenderServer();
   RenderServer(const RenderServer&) = delete;
@@ -55,6 +57,8 @@ class RenderServer {
   int port() const { return port_; }
   // The bound metrics port (0 when none).
   int metrics_port() const;
+  // "http(s)://HOST:PORT/metrics" ("" when none).
+  std::string metrics_url() const;
   void Wait();
   // Drains: health turns NOT_SERVING, streams stop taking requests and end with
   // UNAVAILABLE once their in-flight frames are answered, no new calls are accepted;

@@ -1,12 +1,13 @@
 #include "render_server/service/server_metrics.h"
 
+#include <civetweb.h>
+
 #include <atomic>
+#include <cstring>
 #include <mutex>
 #include <stdexcept>
-#include <vector>
 
 #include <prometheus/counter.h>
-#include <prometheus/exposer.h>
 #include <prometheus/gauge.h>
 #include <prometheus/histogram.h>
 #include <prometheus/registry.h>
@@ -44,16 +45,10 @@ size_t CodeSlot(grpc::StatusCode code) {
                                                              : size_t{2};  // UNKNOWN
 }
 
-// host:port with a numeric port; the host is left to civetweb (IP literal or [v6]).
-void CheckListenAddress(const std::string& address) {
-  const size_t colon = address.rfind(':');
-  const bool ok = colon != std::string::npos && colon + 1 < address.size() &&
-                  address.find_first_not_of("0123456789", colon + 1) == std::string::npos &&
-                  address.size() - colon - 1 <= 5;
-  if (!ok) {
-    throw std::invalid_argument("metrics listen address '" + address +
-                                "': expected HOST:PORT with a numeric port");
-  }
+HttpEndpointOptions PlainEndpoint(const std::string& listen_address) {
+  HttpEndpointOptions endpoint;
+  endpoint.address = listen_address;
+  return endpoint;
 }
 
 }  // namespace
@@ -78,7 +73,27 @@ struct ServerMetrics::Impl {
   std::array<std::atomic<prometheus::Histogram*>, kSensorSlots> latency_histograms{};
   std::mutex create_mutex;
 
-  std::unique_ptr<prometheus::Exposer> exposer;
+  std::unique_ptr<HttpEndpoint> http;
+
+  // GET /metrics (HEAD too); the token was checked before (HttpEndpoint).
+  static int ServeMetrics(mg_connection* conn, void* cbdata) {
+    const Impl* self = static_cast<const Impl*>(cbdata);
+    const char* method = mg_get_request_info(conn)->request_method;
+    const bool head = std::strcmp(method, "HEAD") == 0;
+    if (!head && std::strcmp(method, "GET") != 0) {
+      mg_printf(conn,
+                "HTTP/1.1 405 Method Not Allowed\r\nAllow: GET, HEAD\r\nContent-Length: 0\r\n"
+                "Connection: close\r\n\r\n");
+      return 405;
+    }
+    const std::string body = prometheus::TextSerializer().Serialize(self->registry->Collect());
+    mg_printf(conn,
+              "HTTP/1.1 200 OK\r\nContent-Type: text/plain; version=0.0.4; charset=utf-8\r\n"
+              "Content-Length: %zu\r\nCache-Control: no-store\r\nConnection: close\r\n\r\n",
+              body.size());
+    if (!head) mg_write(conn, body.data(), body.size());
+    return 200;
+  }
 
   prometheus::Counter& RequestCounter(size_t sensor, size_t code) {
     std::atomic<prometheus::Counter*>& slot = request_counters[sensor][code];
@@ -110,7 +125,10 @@ struct ServerMetrics::Impl {
   }
 };
 
-ServerMetrics::ServerMetrics(const std::string& listen_address) : impl_(std::make_unique<Impl>()) {
+ServerMetrics::ServerMetrics(const std::string& listen_address)
+    : ServerMetrics(PlainEndpoint(listen_address)) {}
+
+ServerMetrics::ServerMetrics(const HttpEndpointOptions& endpoint) : impl_(std::make_unique<Impl>()) {
   prometheus::Registry& registry = *impl_->registry;
   impl_->requests = &prometheus::BuildCounter()
                          .Name("bathyray_requests_total")
@@ -146,16 +164,13 @@ ServerMetrics::ServerMetrics(const std::string& listen_address) : impl_(std::mak
     impl_->LatencyHistogram(sensor);
   }
 
-  if (!listen_address.empty()) {
-    CheckListenAddress(listen_address);
-    try {
-      impl_->exposer = std::make_unique<prometheus::Exposer>(listen_address, 2);
-    } catch (const std::exception& e) {
-      throw std::runtime_error("metrics listen address '" + listen_address +
-                               "': cannot listen (port in use, or not an address of this machine?): " +
-                               e.what());
-    }
-    impl_->exposer->RegisterCollectable(impl_->registry);
+  if (!endpoint.address.empty()) {
+    HttpEndpointOptions options = endpoint;
+    // Two threads, as prometheus-cpp's exposer had: scrapes are rare and short.
+    options.civetweb_options.emplace_back("num_threads", "2");
+    impl_->http = std::make_unique<HttpEndpoint>(options);
+    // "$": exactly /metrics; anything else is civetweb's 404 (after the token check).
+    mg_set_request_handler(impl_->http->context(), "/metrics$", &Impl::ServeMetrics, impl_.get());
   }
 }
 
@@ -191,11 +206,9 @@ void ServerMetrics::RecordSceneEviction() { impl_->evictions->Increment(); }
 
 void ServerMetrics::SetServing(bool serving) { impl_->serving->Set(serving ? 1.0 : 0.0); }
 
-int ServerMetrics::port() const {
-  if (!impl_->exposer) return 0;
-  const std::vector<int> ports = impl_->exposer->GetListeningPorts();
-  return ports.empty() ? 0 : ports.front();
-}
+int ServerMetrics::port() const { return impl_->http ? impl_->http->port() : 0; }
+
+std::string ServerMetrics::url() const { return impl_->http ? impl_->http->Url("/metrics") : ""; }
 
 std::string ServerMetrics::TextExposition() const {
   return prometheus::TextSerializer().Serialize(impl_->registry->Collect());

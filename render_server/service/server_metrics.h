@@ -1,9 +1,10 @@
 // Prometheus metrics of one render_server: requests by sensor and final status, their
 // wall latency (receipt to reply, queueing included), rays traced, queue and in-flight
 // depth, the scene cache, and whether the server is serving or draining. Exposed as the
-// Prometheus text format (version 0.0.4) by an HTTP endpoint GET /metrics
-// (prometheus-cpp's civetweb exposer), so a farm of servers is scraped by one Prometheus
-// and rays/s per node is rate(bathyray_rays_total[1m]).
+// Prometheus text format (version 0.0.4) by an HTTP endpoint GET /metrics (civetweb with
+// the gRPC service's token and TLS, http_endpoint.h; prometheus-cpp's own exposer only
+// knows Basic auth), so a farm of servers is scraped by one Prometheus and rays/s per
+// node is rate(bathyray_rays_total[1m]).
 //
 // Metric names (all prefixed bathyray_):
 //   requests_total{sensor,code}          counter; code is the gRPC status name ("OK")
@@ -33,6 +34,8 @@
 
 #include <grpcpp/support/status.h>
 
+#include "render_server/service/http_endpoint.h"
+
 namespace bathyray {
 
 class ServerMetrics {
@@ -45,12 +48,15 @@ class ServerMetrics {
   static constexpr std::array<double, 14> kLatencyBucketsS = {
       0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0};
 
-  // listen_address "host:port" (host an IP literal, IPv6 in brackets) starts an HTTP
-  // exposer serving GET /metrics; "" starts none (the metrics still count and
-  // TextExposition() returns them). Port 0 picks a free port (see port()).
-  // Throws std::invalid_argument for an address without ":port", std::runtime_error
-  // naming the address when it cannot be bound.
+  // listen_address "host:port" (host an IP literal) or "port" (127.0.0.1) starts an
+  // HTTP endpoint serving GET /metrics to anyone who reaches it; "" starts none (the
+  // metrics still count and TextExposition() returns them). Port 0 picks a free port
+  // (see port()). Throws std::invalid_argument for an address without a numeric port,
+  // std::runtime_error naming the address when it cannot be bound.
   explicit ServerMetrics(const std::string& listen_address);
+  // The same with the endpoint's token and TLS (http_endpoint.h); endpoint.address ""
+  // starts none. Throws what HttpEndpoint throws.
+  explicit ServerMetrics(const HttpEndpointOptions& endpoint);
   ~ServerMetrics();
   ServerMetrics(const ServerMetrics&) = delete;
   ServerMetrics& operator=(const ServerMetrics&) = delete;
@@ -67,8 +73,11 @@ class ServerMetrics {
   void SetServing(bool serving);
   void SetWorkerBusy(double busy_seconds, int workers);
 
-  // The bound HTTP port, 0 when no exposer runs.
+  // The bound HTTP port, 0 when no endpoint runs.
   int port() const;
+  // The endpoint's URL of GET /metrics ("http://127.0.0.1:9100/metrics", https with
+  // TLS); "" when no endpoint runs.
+  std::string url() const;
   // The Prometheus text exposition, exactly what GET /metrics returns.
   std::string TextExposition() const;
 

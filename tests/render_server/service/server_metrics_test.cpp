@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -16,6 +17,11 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "render_server/service/render_server_runner.h"
+#include "render_server/service/server_security.h"
+#include "tests/render_server/service/http_test_support.h"
+#include "tests/render_server/service/tls_test_support.h"
 
 namespace bathyray {
 namespace {
@@ -301,6 +307,193 @@ TEST(ServerMetricsTest, BadOrBusyAddressesThrowNamingTheAddress) {
       EXPECT_THAT(e.what(), HasSubstr("'" + bad + "'"));
     }
   }
+}
+
+// --- The endpoint's security (http_endpoint.h): token, loopback default, TLS. ---
+
+constexpr char kToken[] = "metrics-Token_0123456789";
+
+std::string WriteTokenFile(const testing::TestPki& pki, const std::string& token) {
+  const std::string path = pki.File("token.txt");
+  std::ofstream(path) << token << "\n";
+  return path;
+}
+
+testing::HttpReply GetMetrics(int port, std::vector<std::string> headers = {},
+                              const std::string& path = "/metrics") {
+  testing::HttpCall call;
+  call.port = port;
+  call.path = path;
+  call.headers = std::move(headers);
+  return testing::Http(call);
+}
+
+class MetricsSecurityTest : public ::testing::Test {
+ protected:
+  HttpEndpointOptions Endpoint() const {
+    HttpEndpointOptions endpoint;
+    endpoint.address = "127.0.0.1:0";
+    endpoint.token = kToken;
+    return endpoint;
+  }
+  HttpEndpointOptions TlsEndpoint() const {
+    HttpEndpointOptions endpoint = Endpoint();
+    endpoint.tls_cert_file = pki_.File("server.pem");
+    endpoint.tls_key_file = pki_.File("server.key");
+    return endpoint;
+  }
+  testing::HttpCall Https(int port, const std::string& ca) const {
+    testing::HttpCall call;
+    call.port = port;
+    call.path = "/metrics";
+    call.headers = {std::string("Authorization: Bearer ") + kToken};
+    call.tls_ca_file = pki_.File(ca);
+    return call;
+  }
+
+  testing::TestPki pki_;
+};
+
+TEST_F(MetricsSecurityTest, TokenIsRequiredAsBearerAndOnlyTheRightOnePasses) {
+  ServerMetrics metrics(Endpoint());
+  ASSERT_GT(metrics.port(), 0);
+  metrics.RecordRequest("camera", grpc::StatusCode::OK, 0.05, 0);
+
+  const testing::HttpReply none = GetMetrics(metrics.port());
+  EXPECT_EQ(none.status(), 401) << none.head << none.error;
+  EXPECT_THAT(none.Header("WWW-Authenticate"), ::testing::StartsWith("Bearer"));
+  EXPECT_THAT(none.body, ::testing::Not(HasSubstr("bathyray_")));
+
+  const std::string bearer = std::string("Authorization: Bearer ");
+  const std::vector<std::string> wrongs = {
+      bearer + "wrong", bearer + kToken + "x", bearer + std::string(kToken).substr(1), bearer,
+      std::string("Authorization: Basic ") + kToken, std::string("Authorization: ") + kToken};
+  for (const std::string& wrong : wrongs) {
+    const testing::HttpReply reply = GetMetrics(metrics.port(), {wrong});
+    EXPECT_EQ(reply.status(), 401) << wrong;
+    EXPECT_THAT(reply.Header("WWW-Authenticate"), HasSubstr("invalid_token")) << wrong;
+    EXPECT_THAT(reply.body, ::testing::Not(HasSubstr("bathyray_"))) << wrong;
+  }
+  // Browsers' ways are the console's, not Prometheus': no token in the query here.
+  EXPECT_EQ(GetMetrics(metrics.port(), {}, std::string("/metrics?token=") + kToken).status(), 401);
+
+  for (const std::string scheme : {"Bearer", "bearer", "BEARER"}) {
+    const testing::HttpReply ok =
+        GetMetrics(metrics.port(), {"Authorization: " + scheme + " " + kToken});
+    ASSERT_EQ(ok.status(), 200) << scheme << ": " << ok.head << ok.error;
+    EXPECT_THAT(ok.Header("Content-Type"), HasSubstr("text/plain; version=0.0.4"));
+    const std::vector<Sample> s = ParseExposition(ok.body);
+    EXPECT_EQ(Find(s, "bathyray_requests_total", {{"sensor", "camera"}, {"code", "OK"}}), 1.0);
+  }
+  // The token is checked before the path: unknown paths are 401 without it, 404 with it.
+  EXPECT_EQ(GetMetrics(metrics.port(), {}, "/other").status(), 401);
+  EXPECT_EQ(GetMetrics(metrics.port(), {std::string("Authorization: Bearer ") + kToken}, "/other")
+                .status(),
+            404);
+}
+
+TEST_F(MetricsSecurityTest, PortAloneBindsLoopbackOnly) {
+  EXPECT_EQ(HttpListenAddress("9100", "--metrics-port"), "127.0.0.1:9100");
+  EXPECT_EQ(HttpListenAddress("0.0.0.0:9100", "--metrics-listen"), "0.0.0.0:9100");
+  const ServerMetrics loopback("0");
+  ASSERT_GT(loopback.port(), 0);
+  EXPECT_EQ(loopback.url(), "http://127.0.0.1:" + std::to_string(loopback.port()) + "/metrics");
+  EXPECT_TRUE(testing::CanConnect("127.0.0.1", loopback.port()));
+  // 127.0.0.2 is this machine too (all of 127/8 is loopback), but not the bound address.
+  EXPECT_FALSE(testing::CanConnect("127.0.0.2", loopback.port()));
+  // The probe tells the two apart: an endpoint on all addresses answers there.
+  const ServerMetrics everywhere("0.0.0.0:0");
+  EXPECT_TRUE(testing::CanConnect("127.0.0.2", everywhere.port()));
+}
+
+TEST_F(MetricsSecurityTest, RenderServerGuardsMetricsWithItsTokenFileOnLoopback) {
+  RenderServerOptions options;
+  options.metrics_address = "0";
+  options.security.token_file = WriteTokenFile(pki_, kToken);
+  RenderServer server(options);
+  ASSERT_GT(server.metrics_port(), 0);
+  EXPECT_EQ(server.metrics_url(),
+            "http://127.0.0.1:" + std::to_string(server.metrics_port()) + "/metrics");
+  EXPECT_FALSE(testing::CanConnect("127.0.0.2", server.metrics_port()));
+  EXPECT_EQ(GetMetrics(server.metrics_port()).status(), 401);
+  EXPECT_EQ(GetMetrics(server.metrics_port(), {"Authorization: Bearer nope"}).status(), 401);
+  const testing::HttpReply ok =
+      GetMetrics(server.metrics_port(), {std::string("Authorization: Bearer ") + kToken});
+  EXPECT_EQ(ok.status(), 200) << ok.head << ok.error;
+  EXPECT_EQ(Find(ParseExposition(ok.body), "bathyray_serving"), 1.0);
+  server.Shutdown();
+}
+
+TEST_F(MetricsSecurityTest, TlsFilesAreCheckedAndNamedByFlag) {
+  HttpEndpointOptions no_key = Endpoint();
+  no_key.tls_cert_file = pki_.File("server.pem");
+  testing::ExpectRuntimeError([&] { ServerMetrics metrics(no_key); },
+                              {"--tls-cert", pki_.File("server.pem"), "--tls-key"});
+  HttpEndpointOptions ca_only = Endpoint();
+  ca_only.tls_client_ca_file = pki_.File("ca.pem");
+  testing::ExpectRuntimeError([&] { ServerMetrics metrics(ca_only); },
+                              {"--tls-client-ca", pki_.File("ca.pem"), "needs TLS"});
+  HttpEndpointOptions expired = TlsEndpoint();
+  expired.tls_cert_file = pki_.File("expired.pem");
+  expired.tls_key_file = pki_.File("expired.key");
+  testing::ExpectRuntimeError([&] { ServerMetrics metrics(expired); },
+                              {"--tls-cert", pki_.File("expired.pem"), "expired"});
+}
+
+// Debian 12's civetweb 1.15 cannot load OpenSSL 3 (http_endpoint.h): TLS asked for
+// /metrics must then stop the server, not serve plain HTTP.
+TEST_F(MetricsSecurityTest, TlsRefusedWithAClearErrorWhenCivetwebCannotDoIt) {
+  if (CivetwebCanServeTls()) GTEST_SKIP() << "this civetweb can do TLS (see TlsServesHttpsOnly)";
+  testing::ExpectRuntimeError([&] { ServerMetrics metrics(TlsEndpoint()); },
+                              {"--tls-cert", pki_.File("server.pem"), "/metrics", "cannot do TLS",
+                               "not served over plain HTTP"});
+  RenderServerOptions options;
+  options.metrics_address = "0";
+  options.security.tls_cert_file = pki_.File("server.pem");
+  options.security.tls_key_file = pki_.File("server.key");
+  testing::ExpectRuntimeError([&] { RenderServer server(options); },
+                              {"--tls-cert", "cannot do TLS"});
+}
+
+TEST_F(MetricsSecurityTest, TlsServesHttpsOnly) {
+  if (!CivetwebCanServeTls()) {
+    GTEST_SKIP() << "this system's civetweb cannot do TLS (Debian 12's 1.15 with OpenSSL 3); "
+                    "TlsRefusedWithAClearErrorWhenCivetwebCannotDoIt covers it";
+  }
+  ServerMetrics metrics(TlsEndpoint());
+  ASSERT_GT(metrics.port(), 0);
+  EXPECT_EQ(metrics.url(), "https://127.0.0.1:" + std::to_string(metrics.port()) + "/metrics");
+  const testing::HttpReply plain =
+      GetMetrics(metrics.port(), {std::string("Authorization: Bearer ") + kToken});
+  EXPECT_EQ(plain.status(), 0) << plain.head;
+  EXPECT_THAT(plain.body, ::testing::Not(HasSubstr("bathyray_")));
+
+  const testing::HttpReply ok = testing::Http(Https(metrics.port(), "ca.pem"));
+  ASSERT_EQ(ok.status(), 200) << ok.head << ok.error;
+  EXPECT_EQ(Find(ParseExposition(ok.body), "bathyray_serving"), 1.0);
+  testing::HttpCall no_token = Https(metrics.port(), "ca.pem");
+  no_token.headers.clear();
+  EXPECT_EQ(testing::Http(no_token).status(), 401);
+  const testing::HttpReply untrusted = testing::Http(Https(metrics.port(), "other_ca.pem"));
+  EXPECT_EQ(untrusted.status(), 0);
+  EXPECT_THAT(untrusted.error, HasSubstr("TLS handshake failed"));
+}
+
+TEST_F(MetricsSecurityTest, TlsClientCaRequiresClientCertificatesSignedByIt) {
+  if (!CivetwebCanServeTls()) GTEST_SKIP() << "this system's civetweb cannot do TLS";
+  HttpEndpointOptions endpoint = TlsEndpoint();
+  endpoint.tls_client_ca_file = pki_.File("ca.pem");
+  ServerMetrics metrics(endpoint);
+  EXPECT_EQ(testing::Http(Https(metrics.port(), "ca.pem")).status(), 0);
+  testing::HttpCall stranger = Https(metrics.port(), "ca.pem");
+  stranger.tls_cert_file = pki_.File("other_client.pem");
+  stranger.tls_key_file = pki_.File("other_client.key");
+  EXPECT_EQ(testing::Http(stranger).status(), 0);
+  testing::HttpCall client = Https(metrics.port(), "ca.pem");
+  client.tls_cert_file = pki_.File("client.pem");
+  client.tls_key_file = pki_.File("client.key");
+  const testing::HttpReply ok = testing::Http(client);
+  EXPECT_EQ(ok.status(), 200) << ok.head << ok.error;
 }
 
 }  // namespace
