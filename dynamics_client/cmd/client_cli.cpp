@@ -158,6 +158,15 @@ int DynamicsClientMain(int argc, char** argv) {
   run->add_option("--ui-root", ui_root, "folder of the console page (default: this build's)")
       ->capture_default_str();
   run->add_option("--ui-port-file", ui_port_file, "write the bound console port number to this file");
+  std::string ui_token_file, ui_tls_cert, ui_tls_key;
+  run->add_option("--ui-token-file", ui_token_file,
+                  "file holding a token the console requires: 'Authorization: Bearer TOKEN', "
+                  "or open the page as http://HOST:PORT/?token=TOKEN")
+      ->check(CLI::ExistingFile);
+  run->add_option("--ui-tls-cert", ui_tls_cert, "PEM certificate: serve the console over HTTPS/WSS")
+      ->check(CLI::ExistingFile);
+  run->add_option("--ui-tls-key", ui_tls_key, "PEM private key of --ui-tls-cert")
+      ->check(CLI::ExistingFile);
   run->add_flag("--ui-hold", ui_hold, "keep serving the console after the run ends, until Ctrl-C");
 
   RenderCommandOptions render_options;
@@ -222,8 +231,11 @@ int DynamicsClientMain(int argc, char** argv) {
         }
         setup.scenario.mutable_pacing()->set_speedup(speedup);
       }
-      if (ui_port.empty() && (!ui_port_file.empty() || ui_hold)) {
-        throw std::invalid_argument("run: --ui-port-file and --ui-hold need --ui-port");
+      if (ui_port.empty() && (!ui_port_file.empty() || ui_hold || !ui_token_file.empty() ||
+                              !ui_tls_cert.empty() || !ui_tls_key.empty())) {
+        throw std::invalid_argument(
+            "run: --ui-port-file, --ui-hold, --ui-token-file, --ui-tls-cert and --ui-tls-key "
+            "need --ui-port");
       }
       if (!ui_port.empty() && pacing.empty() && control_port.empty()) {
         setup.scenario.mutable_pacing()->set_mode(v1::Pacing::REAL_TIME);
@@ -262,11 +274,20 @@ int DynamicsClientMain(int argc, char** argv) {
       std::unique_ptr<ControlHookChain> hooks;
       if (!ui_port.empty()) {
         const std::string ui_address = ConsolePortAddress(ui_port);
-        console = std::make_unique<ConsoleSession>(
-            setup, ConsoleSessionOptions{ui_address, ui_root, out_dir, !control_port.empty()});
+        ConsoleSessionOptions console_options;
+        console_options.address = ui_address;
+        console_options.www_dir = ui_root;
+        console_options.token_file = ui_token_file;
+        console_options.tls_cert_file = ui_tls_cert;
+        console_options.tls_key_file = ui_tls_key;
+        console_options.out_dir = out_dir;
+        console_options.control_port = !control_port.empty();
+        console = std::make_unique<ConsoleSession>(setup, console_options);
         const std::string host = ui_address.substr(0, ui_address.rfind(':'));
-        std::printf("console http://%s:%d/\n", host == "0.0.0.0" ? "127.0.0.1" : host.c_str(),
-                    console->server().port());
+        // The token itself is not printed (logs): it is the file's.
+        std::printf("console %s://%s:%d/%s\n", console->server().tls() ? "https" : "http",
+                    host == "0.0.0.0" ? "127.0.0.1" : host.c_str(), console->server().port(),
+                    ui_token_file.empty() ? "" : "?token=TOKEN (TOKEN: the --ui-token-file's)");
         std::fflush(stdout);
         if (!ui_port_file.empty()) WritePortFile(ui_port_file, console->server().port());
         if (run_options.control != nullptr) {

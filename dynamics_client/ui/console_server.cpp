@@ -4,7 +4,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstring>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -15,6 +14,8 @@
 #include "bathyray/v1/console.pb.h"
 #include "dynamics_client/control/listen_address.h"
 #include "dynamics_client/ui/json_schema.h"
+#include "render_server/service/http_endpoint.h"
+#include "render_server/service/server_security.h"
 
 namespace bathyray {
 namespace {
@@ -37,9 +38,9 @@ std::string ConsolePortAddress(const std::string& value) {
 
 struct ConsoleServer::Impl {
   ConsoleModel* model = nullptr;
-  mg_context* ctx = nullptr;
+  std::unique_ptr<HttpEndpoint> http;
+  std::string index_html;  // www_dir/index.html
   std::string schema_json;
-  int port = 0;
 
   mutable std::mutex conns_mu;
   std::set<mg_connection*> conns;
@@ -73,6 +74,16 @@ struct ConsoleServer::Impl {
   }
 
   static Impl* Self(void* cbdata) { return static_cast<Impl*>(cbdata); }
+
+  // GET / and /index.html: the page, with the token's cookie so that the browser can
+  // fetch the page's own files (a page opened as /?token=TOKEN; the token was checked).
+  static int Page(mg_connection* conn, void* cbdata) {
+    Impl* self = Self(cbdata);
+    const std::string headers = "Referrer-Policy: no-referrer\r\n" + self->http->TokenCookieHeader();
+    mg_send_mime_file2(conn, self->index_html.c_str(), "text/html; charset=utf-8",
+                       headers.c_str());
+    return 200;
+  }
 
   static int Api(mg_connection* conn, void* cbdata) {
     Impl* self = Self(cbdata);
@@ -140,40 +151,41 @@ ConsoleServer::ConsoleServer(ConsoleModel& model, const ConsoleServerOptions& op
                                      {{"update", v1::ConsoleUpdate::descriptor()->full_name()},
                                       {"command", v1::ConsoleCommand::descriptor()->full_name()}})
                       .dump();
-  static const unsigned features = mg_init_library(MG_FEATURES_DEFAULT | 16 /*websocket*/);
-  (void)features;
-  const std::string address = ConsolePortAddress(options.address);
-  const char* config[] = {"listening_ports", address.c_str(),
-                          "document_root", options.www_dir.c_str(),
-                          "num_threads", "8",
-                          "enable_directory_listing", "no",
-                          "websocket_timeout_ms", "3600000",
-                          "enable_keep_alive", "no",
-                          nullptr};
-  mg_callbacks callbacks;
-  std::memset(&callbacks, 0, sizeof(callbacks));
-  d.ctx = mg_start(&callbacks, nullptr, config);
-  if (d.ctx == nullptr) throw std::runtime_error("--ui-port: cannot listen on " + address);
-  mg_set_request_handler(d.ctx, "/api/", &Impl::Api, &d);
-  mg_set_websocket_handler(d.ctx, "/ws", &Impl::WsConnect, &Impl::WsReady, &Impl::WsData,
+  d.index_html = (std::filesystem::path(options.www_dir) / "index.html").string();
+  HttpEndpointOptions endpoint;
+  endpoint.address = ConsolePortAddress(options.address);
+  endpoint.token = LoadToken(options.token_file, "--ui-token-file");
+  endpoint.browser_credentials = true;
+  endpoint.tls_cert_file = options.tls_cert_file;
+  endpoint.tls_key_file = options.tls_key_file;
+  endpoint.served = "the console";
+  endpoint.address_flag = "--ui-port";
+  endpoint.tls_cert_flag = "--ui-tls-cert";
+  endpoint.tls_key_flag = "--ui-tls-key";
+  endpoint.civetweb_options = {{"document_root", options.www_dir},
+                               {"num_threads", "8"},
+                               {"enable_directory_listing", "no"},
+                               {"websocket_timeout_ms", "3600000"},
+                               {"enable_keep_alive", "no"}};
+  d.http = std::make_unique<HttpEndpoint>(endpoint);
+  mg_context* ctx = d.http->context();
+  mg_set_request_handler(ctx, "/$", &Impl::Page, &d);
+  mg_set_request_handler(ctx, "/index.html$", &Impl::Page, &d);
+  mg_set_request_handler(ctx, "/api/", &Impl::Api, &d);
+  mg_set_websocket_handler(ctx, "/ws", &Impl::WsConnect, &Impl::WsReady, &Impl::WsData,
                            &Impl::WsClose, &d);
-  mg_server_port ports[4];
-  const int n = mg_get_server_ports(d.ctx, 4, ports);
-  if (n < 1) {
-    mg_stop(d.ctx);
-    throw std::runtime_error("--ui-port: no listening port on " + address);
-  }
-  d.port = ports[0].port;
   d.broadcaster = std::thread([&d] { d.Loop(); });
 }
 
 ConsoleServer::~ConsoleServer() {
   impl_->stopping.store(true);
   impl_->broadcaster.join();
-  mg_stop(impl_->ctx);
+  impl_->http->Stop();
 }
 
-int ConsoleServer::port() const { return impl_->port; }
+int ConsoleServer::port() const { return impl_->http->port(); }
+
+bool ConsoleServer::tls() const { return impl_->http->tls(); }
 
 size_t ConsoleServer::browsers() const {
   std::lock_guard lock(impl_->conns_mu);

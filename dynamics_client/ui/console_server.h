@@ -15,6 +15,12 @@
 // every browser; a browser that connects gets the description and the history first,
 // under the same lock, so it misses and repeats nothing. Writes to one connection are
 // serialised with mg_lock_connection.
+//
+// Security (render_server/service/http_endpoint.h): loopback unless a HOST is given;
+// with a token every request, the page's own files included, needs it as
+// "Authorization: Bearer TOKEN", a `token` query parameter (open /?token=TOKEN) or the
+// cookie the page gets when it is opened that way; the page passes the token of its
+// URL on to /api and /ws itself. With a certificate and key: HTTPS and WSS only.
 #pragma once
 
 #include <memory>
@@ -28,6 +34,10 @@ struct ConsoleServerOptions {
   // HOST:PORT or PORT (then 127.0.0.1); port 0 picks a free port.
   std::string address = "127.0.0.1:0";
   std::string www_dir;  // the bundled page
+  // --ui-token-file: non-empty, every request must carry the token this file holds.
+  std::string token_file;
+  // --ui-tls-cert, --ui-tls-key: both or neither; HTTPS/WSS only.
+  std::string tls_cert_file, tls_key_file;
 };
 
 // "8090" -> "127.0.0.1:8090". Throws std::invalid_argument naming --ui-port.
@@ -35,14 +45,16 @@ std::string ConsolePortAddress(const std::string& value);
 
 class ConsoleServer {
  public:
-  // Starts serving. Throws std::runtime_error when the port cannot be bound or www_dir
-  // has no index.html.
+  // Starts serving. Throws std::runtime_error naming the flag when the port cannot be
+  // bound, www_dir has no index.html, the token or TLS files are unusable, or TLS is
+  // asked for and civetweb cannot do it (HttpEndpoint).
   ConsoleServer(ConsoleModel& model, const ConsoleServerOptions& options);
   ~ConsoleServer();
   ConsoleServer(const ConsoleServer&) = delete;
   ConsoleServer& operator=(const ConsoleServer&) = delete;
 
   int port() const;
+  bool tls() const;
   size_t browsers() const;
   // Sends what is queued now (the final state after a run) to every browser.
   void Flush();

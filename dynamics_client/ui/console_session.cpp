@@ -22,6 +22,9 @@ ConsoleSession::ConsoleSession(const RunSetup& setup, const ConsoleSessionOption
   ConsoleServerOptions server_options;
   server_options.address = options.address;
   server_options.www_dir = options.www_dir;
+  server_options.token_file = options.token_file;
+  server_options.tls_cert_file = options.tls_cert_file;
+  server_options.tls_key_file = options.tls_key_file;
   server_ = std::make_unique<ConsoleServer>(*model_, server_options);
 }
 

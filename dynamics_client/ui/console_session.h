@@ -17,6 +17,8 @@ std::string DefaultConsoleWwwDir();
 struct ConsoleSessionOptions {
   std::string address;   // --ui-port
   std::string www_dir;   // --ui-root
+  std::string token_file;                   // --ui-token-file
+  std::string tls_cert_file, tls_key_file;  // --ui-tls-cert, --ui-tls-key
   std::string out_dir;   // the black box goes to OUT/console_log.csv
   bool control_port = false;
   int map_cells = 512;   // bathymetry image, longer side

@@ -10,6 +10,7 @@ import { byId, setText } from './dom.js';
 import { commandLayout, fetchSchema } from './schema.js';
 import { ConsoleSocket } from './socket.js';
 import { SeriesStore } from './series.js';
+import { withToken } from './token.js';
 import { Menu } from './menu.js';
 import { Indicators } from './indicators.js';
 import { Graph } from './graph.js';
@@ -101,7 +102,7 @@ async function loadStatic() {
   try {
     const [schema, fetched] = await Promise.all([
       fetchSchema(),
-      fetch('/api/description', { cache: 'no-store' }).then((r) => {
+      fetch(withToken('/api/description'), { cache: 'no-store' }).then((r) => {
         if (!r.ok) {
           throw new Error(`/api/description: HTTP ${r.status}`);
         }

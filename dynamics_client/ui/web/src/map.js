@@ -20,6 +20,7 @@ import { Circle as CircleStyle, Fill, RegularShape, Stroke, Style, Text } from '
 import { defaults as defaultControls } from 'ol/control/defaults.js';
 import ScaleLine from 'ol/control/ScaleLine.js';
 import { formatNumber } from './units.js';
+import { withToken } from './token.js';
 
 // Coverage quads are not joined across a gap longer than this (sonar off, a new line).
 const COVERAGE_GAP_S = 5;
@@ -111,7 +112,7 @@ export class ConsoleMap {
       this.extentKey = key;
       this.projection = new Projection({ code: 'bathyray-ned', units: 'm', extent });
       this.imageLayer.setSource(new ImageStatic({
-        url: `/api/bathymetry.png?v=${encodeURIComponent(key)}`,
+        url: withToken(`/api/bathymetry.png?v=${encodeURIComponent(key)}`),
         projection: this.projection,
         imageExtent: extent,
         interpolate: true,

@@ -2,10 +2,11 @@
 // server generates from console.proto. Every boolean member of ConsoleCommand's oneof is
 // a button, every message member a form of its numeric fields, and a member whose
 // message has a `text` string is the log's comment box. Nothing here names a command.
+import { withToken } from './token.js';
 import { unitFromName } from './units.js';
 
 export async function fetchSchema() {
-  const response = await fetch('/api/schema', { cache: 'no-store' });
+  const response = await fetch(withToken('/api/schema'), { cache: 'no-store' });
   if (!response.ok) {
     throw new Error(`/api/schema: HTTP ${response.status}`);
   }

@@ -1,6 +1,9 @@
-// The console's WebSocket (ws://<page host>/ws): one ConsoleUpdate (protobuf JSON) per
-// server message, one ConsoleCommand per browser message. Reconnects with a growing delay;
-// every (re)connection starts over with description, history and live updates.
+// The console's WebSocket (ws://<page host>/ws, with the page's ?token= if it has one):
+// one ConsoleUpdate (protobuf JSON) per server message, one ConsoleCommand per browser
+// message. Reconnects with a growing delay; every (re)connection starts over with
+// description, history and live updates.
+import { withToken } from './token.js';
+
 export class ConsoleSocket {
   constructor({ onOpen, onClose, onUpdate, onStatus }) {
     this.handlers = { onOpen, onClose, onUpdate, onStatus };
@@ -12,7 +15,7 @@ export class ConsoleSocket {
 
   url() {
     const scheme = window.location.protocol === 'https:' ? 'wss:' : 'ws:';
-    return `${scheme}//${window.location.host}/ws`;
+    return withToken(`${scheme}//${window.location.host}/ws`);
   }
 
   connect() {
