@@ -37,7 +37,9 @@ struct RenderServerOptions {
   uint64_t scene_cache_bytes = 0;
   // How the scene budget is set, named in its errors (render_service.h).
   std::string scene_budget_name = "--scene-cache-mb";
-  // "host:port" of the Prometheus /metrics endpoint; empty: none.
+  // "HOST:PORT", or "PORT" for 127.0.0.1:PORT, of the Prometheus GET /metrics endpoint;
+  // empty: none. It takes the service's security below: the token as "Authorization:
+  // Bearer", and HTTPS with the same certificate, key and client CA (http_endpoint.h).
   std::string metrics_address;
   // TLS and the shared token (server_security.h).
   ServerSecurityOptions security;
@@ -47,9 +49,10 @@ struct RenderServerOptions {
 
 class RenderServer {
  public:
-  // Throws std::runtime_error when the address cannot be bound or a TLS/token file is
-  // unusable (naming it), std::invalid_argument when the memory limit cannot hold the
-  // scene budget and the requests (render_service.h).
+  // Throws std::runtime_error when an address cannot be bound, a TLS/token file is
+  // unusable (naming it), or /metrics would need TLS that civetweb cannot do;
+  // std::invalid_argument when the memory limit cannot hold the scene budget and the
+  // requests (render_service.h).
   explicit RenderServer(const RenderServerOptions& options);
   ~RenderServer();
   RenderServer(const RenderServer&) = delete;
@@ -61,6 +64,8 @@ class RenderServer {
   int port() const { return port_; }
   // The bound metrics port (0 when none).
   int metrics_port() const;
+  // "http(s)://HOST:PORT/metrics" ("" when none).
+  std::string metrics_url() const;
   void Wait();
   // Drains: health turns NOT_SERVING, streams stop taking requests and end with
   // UNAVAILABLE once their in-flight frames are answered, no new calls are accepted;
