@@ -1,6 +1,7 @@
 // Scenes for render_server tests, written in memory so each test states its truth.
 #pragma once
 
+#include <cstdint>
 #include <sstream>
 #include <string>
 
@@ -8,6 +9,27 @@
 #include "proto/proto_conversions.h"
 
 namespace bathyray::testing {
+
+// A PNG of signature, IHDR (greyscale, bit_depth) and IEND only: it declares a size but
+// cannot be decoded (no IDAT; CRCs zero), so a refusal that names its size proves that
+// nothing tried to decode it first.
+inline std::string HeaderOnlyPng(uint32_t width, uint32_t height, int bit_depth = 16) {
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  const auto be32 = [&png](uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<char>((v >> shift) & 0xff));
+  };
+  be32(13);
+  png += "IHDR";
+  be32(width);
+  be32(height);
+  png.push_back(static_cast<char>(bit_depth));
+  png.append(4, '\0');  // greyscale, deflate, adaptive filtering, no interlace
+  be32(0);
+  be32(0);
+  png += "IEND";
+  be32(0);
+  return png;
+}
 
 // An ESRI ASCII grid of a flat seabed `depth_m` deep: cells of `cell_m`, grid
 // coordinates (cell centres) from 0 to (cells - 1) * cell_m north and east.

@@ -17,6 +17,7 @@ namespace {
 
 using ::bathyray::testing::BoxOff;
 using ::bathyray::testing::FlatSeabedAsc;
+using ::bathyray::testing::HeaderOnlyPng;
 
 v1::SceneDescription TerrainScene(const std::string& name, const std::string& content,
                                   const std::string& sidecar = "") {
@@ -34,27 +35,6 @@ void AddObject(v1::SceneDescription* scene, uint32_t id, const std::string& name
   object->mutable_mesh()->set_content(content);
   object->mutable_pose_ned()->mutable_orientation()->set_w(1.0);
   object->mutable_pose_ned()->mutable_position_m()->set_z(10.0);
-}
-
-// A PNG that is only signature, IHDR and an empty IEND: enough for the estimate, and not
-// decodable (no IDAT), so a test can tell whether anything tried to decode it.
-std::string PngHeaderOnly(uint32_t width, uint32_t height, int bit_depth) {
-  std::string png("\x89PNG\r\n\x1a\n", 8);
-  const auto be32 = [&png](uint32_t v) {
-    for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<char>((v >> shift) & 0xff));
-  };
-  be32(13);
-  png += "IHDR";
-  be32(width);
-  be32(height);
-  png.push_back(static_cast<char>(bit_depth));
-  png.push_back(0);  // greyscale
-  png.append(3, '\0');
-  be32(0);  // CRC (not checked before decoding)
-  be32(0);
-  png += "IEND";
-  be32(0);
-  return png;
 }
 
 // Full grids: the estimate's counts are the built scene's, its bytes an upper bound of
@@ -94,7 +74,7 @@ TEST(SceneMemoryEstimateTest, CameraShareBoundsTheTiledGeometryPerContext) {
 
 TEST(SceneMemoryEstimateTest, PngHeaderAloneGivesTheEstimate) {
   const v1::SceneDescription description =
-      TerrainScene("big.png", PngHeaderOnly(10000, 10000, 16), "cell_size_m: 1\nelevation_scale_m: 0.01\n");
+      TerrainScene("big.png", HeaderOnlyPng(10000, 10000, 16), "cell_size_m: 1\nelevation_scale_m: 0.01\n");
   const SceneMemoryEstimate estimate = EstimateSceneMemory(description, 2);
   EXPECT_EQ(estimate.largest_file, "big.png");
   EXPECT_EQ(estimate.largest_shape, "10000 x 10000 cells");

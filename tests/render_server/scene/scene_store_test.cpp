@@ -296,24 +296,7 @@ TEST(SceneStoreTest, ZeroLimitsAreRefused) {
 namespace bathyray {
 namespace {
 
-// A PNG of signature, IHDR and IEND only: it has a size but cannot be decoded, so a
-// refusal that names its size proves that nothing tried to decode it first.
-std::string HeaderOnlyPng(uint32_t width, uint32_t height) {
-  std::string png("\x89PNG\r\n\x1a\n", 8);
-  const auto be32 = [&png](uint32_t v) {
-    for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<char>((v >> shift) & 0xff));
-  };
-  be32(13);
-  png += "IHDR";
-  be32(width);
-  be32(height);
-  png += std::string("\x10\x00\x00\x00\x00", 5);  // 16-bit greyscale
-  be32(0);
-  be32(0);
-  png += "IEND";
-  be32(0);
-  return png;
-}
+using ::bathyray::testing::HeaderOnlyPng;
 
 TEST(SceneStoreAdmissionTest, SceneOverTheBudgetIsRefusedFromItsHeaderBeforeParsing) {
   SceneStore store("", 4, 4ull << 30);

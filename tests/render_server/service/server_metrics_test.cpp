@@ -9,7 +9,10 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -440,26 +443,52 @@ TEST_F(MetricsSecurityTest, TlsFilesAreCheckedAndNamedByFlag) {
                               {"--tls-cert", pki_.File("expired.pem"), "expired"});
 }
 
-// Debian 12's civetweb 1.15 cannot load OpenSSL 3 (http_endpoint.h): TLS asked for
-// /metrics must then stop the server, not serve plain HTTP.
-TEST_F(MetricsSecurityTest, TlsRefusedWithAClearErrorWhenCivetwebCannotDoIt) {
-  if (CivetwebCanServeTls()) GTEST_SKIP() << "this civetweb can do TLS (see TlsServesHttpsOnly)";
-  testing::ExpectRuntimeError([&] { ServerMetrics metrics(TlsEndpoint()); },
-                              {"--tls-cert", pki_.File("server.pem"), "/metrics", "cannot do TLS",
-                               "not served over plain HTTP"});
-  RenderServerOptions options;
-  options.metrics_address = "0";
-  options.security.tls_cert_file = pki_.File("server.pem");
-  options.security.tls_key_file = pki_.File("server.key");
-  testing::ExpectRuntimeError([&] { RenderServer server(options); },
-                              {"--tls-cert", "cannot do TLS"});
+// Without bathyray's compat shim (render_server/service/civetweb_tls_shim.c), Debian
+// 12's civetweb 1.15 cannot load OpenSSL 3 (http_endpoint.h): TLS asked for /metrics
+// must then stop the server with an error naming the flag and the shim file it looked
+// for, not serve plain HTTP. civetweb initialises once per process, so this runs in a
+// fresh one (a "threadsafe" death test re-executes this test binary for the statement)
+// with BATHYRAY_CIVETWEB_TLS_SHIM naming a file that does not exist.
+TEST_F(MetricsSecurityTest, TlsRefusedWithAClearErrorWithoutTheShim) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const std::string missing = pki_.File("no_such_dir/libssl.so");
+  EXPECT_EXIT(
+      {
+        setenv("BATHYRAY_CIVETWEB_TLS_SHIM", missing.c_str(), 1);
+        const auto error_of = [](const std::function<void()>& body) -> std::string {
+          try {
+            body();
+          } catch (const std::runtime_error& e) {
+            return e.what();
+          }
+          return "(no error)";
+        };
+        const std::string metrics_error = error_of([&] { ServerMetrics metrics(TlsEndpoint()); });
+        RenderServerOptions options;
+        options.metrics_address = "0";
+        options.security.tls_cert_file = pki_.File("server.pem");
+        options.security.tls_key_file = pki_.File("server.key");
+        const std::string server_error = error_of([&] { RenderServer server(options); });
+        std::string missing_parts;
+        for (const std::string& part :
+             {std::string("--tls-cert '") + pki_.File("server.pem") + "'", std::string("/metrics"),
+              std::string("cannot do TLS"), "'" + missing + "'",
+              std::string("BATHYRAY_CIVETWEB_TLS_SHIM"), std::string("not served over plain HTTP")}) {
+          if (metrics_error.find(part) == std::string::npos) missing_parts += " [" + part + "]";
+          if (server_error.find(part) == std::string::npos) missing_parts += " [server: " + part + "]";
+        }
+        if (CivetwebCanServeTls()) missing_parts += " [CivetwebCanServeTls() is true]";
+        std::fprintf(stderr, "%s%s\nServerMetrics: %s\nRenderServer: %s\n",
+                     missing_parts.empty() ? "refused as expected" : "wrong refusal, lacks:",
+                     missing_parts.c_str(), metrics_error.c_str(), server_error.c_str());
+        std::_Exit(missing_parts.empty() ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "refused as expected");
 }
 
+// With the shim (the build tree's), TLS works: a failure here says why it does not.
 TEST_F(MetricsSecurityTest, TlsServesHttpsOnly) {
-  if (!CivetwebCanServeTls()) {
-    GTEST_SKIP() << "this system's civetweb cannot do TLS (Debian 12's 1.15 with OpenSSL 3); "
-                    "TlsRefusedWithAClearErrorWhenCivetwebCannotDoIt covers it";
-  }
+  ASSERT_TRUE(CivetwebCanServeTls()) << CivetwebTlsProblem();
   ServerMetrics metrics(TlsEndpoint());
   ASSERT_GT(metrics.port(), 0);
   EXPECT_EQ(metrics.url(), "https://127.0.0.1:" + std::to_string(metrics.port()) + "/metrics");
@@ -480,7 +509,7 @@ TEST_F(MetricsSecurityTest, TlsServesHttpsOnly) {
 }
 
 TEST_F(MetricsSecurityTest, TlsClientCaRequiresClientCertificatesSignedByIt) {
-  if (!CivetwebCanServeTls()) GTEST_SKIP() << "this system's civetweb cannot do TLS";
+  ASSERT_TRUE(CivetwebCanServeTls()) << CivetwebTlsProblem();
   HttpEndpointOptions endpoint = TlsEndpoint();
   endpoint.tls_client_ca_file = pki_.File("ca.pem");
   ServerMetrics metrics(endpoint);
