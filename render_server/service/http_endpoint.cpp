@@ -1,12 +1,14 @@
 #include "render_server/service/http_endpoint.h"
 
 #include <civetweb.h>
+#include <dlfcn.h>
 #include <openssl/bio.h>
 #include <openssl/err.h>
 #include <openssl/pem.h>
 #include <openssl/ssl.h>
 #include <openssl/x509.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <stdexcept>
@@ -59,10 +61,63 @@ std::string PercentDecode(std::string_view text) {
 
 std::string CookieName(int port) { return "bathyray_token_" + std::to_string(port); }
 
-unsigned CivetwebFeatures() {
-  static const unsigned features = mg_init_library(MG_FEATURES_TLS | MG_FEATURES_WEBSOCKET);
-  return features;
+// Built by render_server/CMakeLists.txt (bathyray_civetweb_tls_shim).
+#ifndef BATHYRAY_CIVETWEB_TLS_SHIM_PATH
+#define BATHYRAY_CIVETWEB_TLS_SHIM_PATH ""
+#endif
+constexpr char kTlsShimVariable[] = "BATHYRAY_CIVETWEB_TLS_SHIM";
+
+// The OpenSSL 3 compat shim (render_server/service/civetweb_tls_shim.c), loaded for the
+// rest of the process so that civetweb's dlopen("libssl.so") finds it by its SONAME.
+struct TlsShim {
+  std::string path;   // the file looked for
+  std::string where;  // how that path was chosen, for messages
+  std::string error;  // why it was not loaded; "" when it was
+};
+
+TlsShim LoadTlsShim() {
+  TlsShim shim;
+  const char* override_path = std::getenv(kTlsShimVariable);
+  if (override_path != nullptr && override_path[0] != '\0') {
+    shim.path = override_path;
+    shim.where = std::string("from $") + kTlsShimVariable;
+  } else {
+    shim.path = BATHYRAY_CIVETWEB_TLS_SHIM_PATH;
+    shim.where = std::string("the build tree's: build the target bathyray_civetweb_tls_shim, or "
+                             "point $") + kTlsShimVariable + " at the shim";
+  }
+  if (shim.path.empty()) {
+    shim.error = "this build has no shim path";
+    return shim;
+  }
+  // Never closed: civetweb keeps using it.
+  void* handle = dlopen(shim.path.c_str(), RTLD_NOW | RTLD_GLOBAL);
+  if (handle == nullptr) {
+    const char* why = dlerror();
+    shim.error = why != nullptr ? why : "dlopen failed";
+  } else if (dlsym(handle, "SSL_get_peer_certificate") == nullptr) {
+    shim.error = "it does not define SSL_get_peer_certificate (not bathyray's shim?)";
+  }
+  return shim;
 }
+
+struct CivetwebInit {
+  TlsShim shim;
+  unsigned features = 0;
+};
+
+// Once per process: the shim first, then civetweb's (only) mg_init_library.
+const CivetwebInit& Civetweb() {
+  static const CivetwebInit init = [] {
+    CivetwebInit result;
+    result.shim = LoadTlsShim();
+    result.features = mg_init_library(MG_FEATURES_TLS | MG_FEATURES_WEBSOCKET);
+    return result;
+  }();
+  return init;
+}
+
+unsigned CivetwebFeatures() { return Civetweb().features; }
 
 void SendPlain(mg_connection* conn, int status, const char* reason, const std::string& extra_headers,
                const std::string& body) {
@@ -89,6 +144,21 @@ std::string HttpListenAddress(const std::string& value, const std::string& flag)
 }
 
 bool CivetwebCanServeTls() { return (CivetwebFeatures() & MG_FEATURES_TLS) != 0; }
+
+std::string CivetwebTlsProblem() {
+  if (CivetwebCanServeTls()) return "";
+  const TlsShim& shim = Civetweb().shim;
+  const std::string version = mg_version();
+  if (!shim.error.empty()) {
+    return "civetweb " + version + " cannot do TLS: it looks for OpenSSL 1.1's " +
+           "SSL_get_peer_certificate in libssl.so, which OpenSSL 3 has only from bathyray's " +
+           "compat shim, and the shim '" + shim.path + "' (" + shim.where +
+           ") could not be loaded: " + shim.error;
+  }
+  return "civetweb " + version + " cannot do TLS even with bathyray's OpenSSL 3 compat shim '" +
+         shim.path + "' loaded (civetweb also loads libcrypto.so, which Debian's libssl-dev "
+         "provides)";
+}
 
 struct HttpEndpoint::Impl {
   HttpEndpointOptions options;
@@ -243,12 +313,10 @@ HttpEndpoint::HttpEndpoint(const HttpEndpointOptions& options) : impl_(std::make
   }
   const bool can_tls = CivetwebCanServeTls();  // initialises civetweb either way
   if (d.tls && !can_tls) {
-    throw std::runtime_error(
-        options.tls_cert_flag + " '" + options.tls_cert_file + "': " + options.served +
-        " would be served over HTTPS with it, but this system's civetweb " + mg_version() +
-        " cannot do TLS (it looks for OpenSSL 1.1's SSL_get_peer_certificate in libssl.so; "
-        "Debian 12's civetweb with OpenSSL 3 never loads its TLS), and " + options.served +
-        " is not served over plain HTTP instead");
+    throw std::runtime_error(options.tls_cert_flag + " '" + options.tls_cert_file + "': " +
+                             options.served + " would be served over HTTPS with it, but " +
+                             CivetwebTlsProblem() + "; " + options.served +
+                             " is not served over plain HTTP instead");
   }
 
   const std::string ports = address + (d.tls ? "s" : "");

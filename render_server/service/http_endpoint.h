@@ -14,11 +14,14 @@
 //   - with a certificate and key it serves HTTPS (and WSS) only, optionally requiring
 //     client certificates signed by a CA.
 //
-// TLS needs a civetweb that can load OpenSSL. Debian 12's civetweb 1.15 cannot: it
-// looks up OpenSSL 1.1's SSL_get_peer_certificate in libssl.so, which OpenSSL 3 no
-// longer exports, so its TLS never initialises (and a TLS port it was given anyway
-// crashes on the first connection). Then asking for TLS throws instead of serving
-// plain HTTP silently.
+// TLS needs a civetweb that can load OpenSSL. Debian 12's civetweb 1.15 cannot on its
+// own: it dlopens "libssl.so" and looks up OpenSSL 1.1's SSL_get_peer_certificate,
+// which OpenSSL 3 no longer exports, so its TLS never initialises (and a TLS port it
+// was given anyway crashes on the first connection). So before civetweb initialises,
+// this process dlopens bathyray's compat shim (civetweb_tls_shim.c, built as
+// lib/civetweb_tls/libssl.so in the build tree; $BATHYRAY_CIVETWEB_TLS_SHIM overrides
+// the path), whose SONAME "libssl.so" civetweb's dlopen then finds. Where even that
+// fails (the shim missing), asking for TLS throws instead of serving plain HTTP.
 //
 // Thread safety: the request callbacks run on civetweb's threads; the rest are start-up
 // and shutdown calls.
@@ -60,11 +63,15 @@ struct HttpEndpointOptions {
 // host is empty.
 std::string HttpListenAddress(const std::string& value, const std::string& flag);
 
-// Whether this process's civetweb can serve TLS. Initialises civetweb (with TLS if it
-// can, and WebSockets) on the first call; every civetweb user of this process should
-// start through here, because civetweb 1.15 wrongly reports TLS as available to a
-// second mg_init_library call after the first one failed to load it.
+// Whether this process's civetweb can serve TLS. On the first call, loads the compat
+// shim and then initialises civetweb (with TLS if it can, and WebSockets); every
+// civetweb user of this process should start through here, because civetweb 1.15
+// wrongly reports TLS as available to a second mg_init_library call after the first
+// one failed to load it.
 bool CivetwebCanServeTls();
+// "" when CivetwebCanServeTls(); else why not, naming the shim file looked for and
+// BATHYRAY_CIVETWEB_TLS_SHIM.
+std::string CivetwebTlsProblem();
 
 class HttpEndpoint {
  public:

@@ -2,7 +2,8 @@
 // with a page folder of its own: PORT alone binds 127.0.0.1 only; with --ui-token-file
 // every request (page, assets, API, WebSocket upgrade) needs the token as a Bearer
 // header, a `token` query parameter or the cookie the page sets; the cookie is refused
-// from another origin; TLS is HTTPS only, or refused plainly where civetweb cannot do it.
+// from another origin; TLS is HTTPS and WSS only, and refused plainly where civetweb
+// cannot do it (without bathyray's OpenSSL 3 compat shim).
 #include "dynamics_client/ui/console_server.h"
 
 #include <gmock/gmock.h>
@@ -12,6 +13,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -218,21 +220,45 @@ TEST_F(ConsoleServerTest, TokenAndTlsFilesAreCheckedAndNamedByFlag) {
                               {"--ui-tls-cert", pki_.File("server.pem"), "--ui-tls-key"});
 }
 
-TEST_F(ConsoleServerTest, TlsRefusedWithAClearErrorWhenCivetwebCannotDoIt) {
-  if (CivetwebCanServeTls()) GTEST_SKIP() << "this civetweb can do TLS (see TlsServesHttpsAndWssOnly)";
-  ConsoleServerOptions options = Options(true);
-  options.tls_cert_file = pki_.File("server.pem");
-  options.tls_key_file = pki_.File("server.key");
-  testing::ExpectRuntimeError([&] { ConsoleServer server(*model_, options); },
-                              {"--ui-tls-cert", pki_.File("server.pem"), "the console",
-                               "cannot do TLS"});
+// Without bathyray's compat shim (render_server/service/civetweb_tls_shim.c) Debian 12's
+// civetweb cannot do TLS: the console must then refuse, naming the flag and the shim
+// file. civetweb initialises once per process, so this runs in a fresh one (a
+// "threadsafe" death test re-executes this test binary) with BATHYRAY_CIVETWEB_TLS_SHIM
+// naming a file that does not exist.
+TEST_F(ConsoleServerTest, TlsRefusedWithAClearErrorWithoutTheShim) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const std::string missing = pki_.File("no_such_dir/libssl.so");
+  EXPECT_EXIT(
+      {
+        setenv("BATHYRAY_CIVETWEB_TLS_SHIM", missing.c_str(), 1);
+        ConsoleServerOptions options = Options(true);
+        options.tls_cert_file = pki_.File("server.pem");
+        options.tls_key_file = pki_.File("server.key");
+        std::string error = "(no error)";
+        try {
+          ConsoleServer server(*model_, options);
+        } catch (const std::runtime_error& e) {
+          error = e.what();
+        }
+        std::string missing_parts;
+        for (const std::string& part :
+             {std::string("--ui-tls-cert '") + pki_.File("server.pem") + "'",
+              std::string("the console"), std::string("cannot do TLS"), "'" + missing + "'",
+              std::string("BATHYRAY_CIVETWEB_TLS_SHIM"), std::string("not served over plain HTTP")}) {
+          if (error.find(part) == std::string::npos) missing_parts += " [" + part + "]";
+        }
+        if (CivetwebCanServeTls()) missing_parts += " [CivetwebCanServeTls() is true]";
+        std::fprintf(stderr, "%s%s\nConsoleServer: %s\n",
+                     missing_parts.empty() ? "refused as expected" : "wrong refusal, lacks:",
+                     missing_parts.c_str(), error.c_str());
+        std::_Exit(missing_parts.empty() ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "refused as expected");
 }
 
+// With the shim (the build tree's), TLS works: a failure here says why it does not.
 TEST_F(ConsoleServerTest, TlsServesHttpsAndWssOnly) {
-  if (!CivetwebCanServeTls()) {
-    GTEST_SKIP() << "this system's civetweb cannot do TLS (Debian 12's 1.15 with OpenSSL 3); "
-                    "TlsRefusedWithAClearErrorWhenCivetwebCannotDoIt covers it";
-  }
+  ASSERT_TRUE(CivetwebCanServeTls()) << CivetwebTlsProblem();
   ConsoleServerOptions options = Options(true);
   options.tls_cert_file = pki_.File("server.pem");
   options.tls_key_file = pki_.File("server.key");
