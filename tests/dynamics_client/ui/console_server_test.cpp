@@ -251,6 +251,8 @@ TEST_F(ConsoleServerTest, TlsRefusedWithAClearErrorWithoutTheShim) {
         std::fprintf(stderr, "%s%s\nConsoleServer: %s\n",
                      missing_parts.empty() ? "refused as expected" : "wrong refusal, lacks:",
                      missing_parts.c_str(), error.c_str());
+        // _Exit skips destructors: the child's own certificates go here.
+        std::filesystem::remove_all(pki_.dir());
         std::_Exit(missing_parts.empty() ? 0 : 1);
       },
       ::testing::ExitedWithCode(0), "refused as expected");

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -481,6 +482,8 @@ TEST_F(MetricsSecurityTest, TlsRefusedWithAClearErrorWithoutTheShim) {
         std::fprintf(stderr, "%s%s\nServerMetrics: %s\nRenderServer: %s\n",
                      missing_parts.empty() ? "refused as expected" : "wrong refusal, lacks:",
                      missing_parts.c_str(), metrics_error.c_str(), server_error.c_str());
+        // _Exit skips destructors: the child's own certificates go here.
+        std::filesystem::remove_all(pki_.dir());
         std::_Exit(missing_parts.empty() ? 0 : 1);
       },
       ::testing::ExitedWithCode(0), "refused as expected");
