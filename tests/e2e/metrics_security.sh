@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End to end: render_server's /metrics flags (docs-snippets/metrics-and-console-security.md).
+# End to end: render_server's /metrics flags (docs/http-endpoints.md).
 # --metrics-port binds 127.0.0.1 even when --listen is 0.0.0.0; with --token-file GET
 # /metrics needs "Authorization: Bearer TOKEN" (401 otherwise); --metrics-listen binds
 # the host given and excludes --metrics-port; with --tls-cert/--tls-key /metrics is
