@@ -96,3 +96,21 @@ add_test(NAME e2e.ui_console
           $<TARGET_FILE:dynamics_client> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/artifacts/ui_console)
 set_tests_properties(e2e.ui_console PROPERTIES TIMEOUT 300)
+
+# Hostile inputs against a real render_server under a 2 GiB address-space cap (prlimit
+# --as), and against the embedded service (dynamics_client render): exact statuses and
+# messages, the server alive, serving and rendering after each, its peak RSS per case;
+# then a 20 s mixed soak of good and hostile clients. One process, run alone: it reads
+# the server's RSS, which other tests' load would blur.
+find_package(ZLIB REQUIRED)
+file(GLOB BATHYRAY_HOSTILE_SRCS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hostile/*.cpp)
+add_executable(hostile_tests ${BATHYRAY_HOSTILE_SRCS})
+target_link_libraries(hostile_tests PRIVATE bathyray::render_server bathyray_grpc_std_stubs ZLIB::ZLIB
+  GTest::gtest GTest::gmock bathyray::warnings)
+# The binaries it runs are built with it.
+add_dependencies(hostile_tests render_server dynamics_client)
+add_test(NAME hostile
+  COMMAND hostile_tests --render-server $<TARGET_FILE:render_server>
+          --dynamics-client $<TARGET_FILE:dynamics_client>)
+set_tests_properties(hostile PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+  ENVIRONMENT "TEST_TMPDIR=${BATHYRAY_TEST_TMPDIR}")
