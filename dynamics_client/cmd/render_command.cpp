@@ -16,6 +16,8 @@
 #include "dynamics_client/sensors/default_specs.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
+#include "render_server/scene/scene_builder.h"
+#include "render_server/scene/scene_bundle.h"
 
 namespace bathyray {
 namespace {
@@ -144,14 +146,23 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   }
   const v1::Pose pose = ParsePoseArgument(options.pose);
 
-  v1::LoadSceneRequest load;
-  *load.mutable_scene() = LoadSceneFile(options.scene_path);
+  // The scene goes as a bundle of 1 MiB chunks (UploadScene), as runs send it: a server
+  // takes only small messages whole.
+  const std::vector<v1::SceneUploadChunk> bundle = [&] {
+    const v1::SceneDescription scene = LoadSceneFile(options.scene_path);
+    return ChunkSceneBundle(scene, ComputeSceneId(scene));
+  }();
   v1::SceneInfo info;
   const auto load_scene = [&] {
     grpc::ClientContext context;
     PrepareCall(connection, &context);
-    const grpc::Status status = connection.stub().LoadScene(&context, load, &info);
-    CheckStatus("LoadScene", status);
+    std::unique_ptr<grpc::ClientWriter<v1::SceneUploadChunk>> writer =
+        connection.stub().UploadScene(&context, &info);
+    for (const v1::SceneUploadChunk& chunk : bundle) {
+      if (!writer->Write(chunk)) break;  // the server answered early: Finish says why
+    }
+    writer->WritesDone();
+    CheckStatus("UploadScene", writer->Finish());
   };
   load_scene();
   // With several servers, round_robin may send the frame to one that lacks the scene

@@ -1,5 +1,6 @@
 #include "render_server/scene/process_memory.h"
 
+#include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -106,10 +107,20 @@ MemoryCeiling::MemoryCeiling(uint64_t limit_bytes)
   if (limit_bytes_ == 0) throw std::invalid_argument("memory limit must be > 0 bytes");
 }
 
+ProcessMemory ReadProcessMemoryInUse() {
+  ProcessMemory memory = ReadProcessMemory();
+  // Freed memory that malloc keeps (render_server's mallopt thresholds keep a lot, on
+  // purpose) is resident and mapped, but the next allocations reuse it.
+  const struct mallinfo2 info = mallinfo2();
+  memory.resident_bytes -= std::min<uint64_t>(memory.resident_bytes, info.fordblks);
+  memory.virtual_bytes -= std::min<uint64_t>(memory.virtual_bytes, info.fordblks);
+  return memory;
+}
+
 ProcessMemory MemoryCeiling::Reading() const {
   const int64_t now_ms = NowMs();
   if (now_ms - read_at_ms_.load(std::memory_order_relaxed) >= kRefreshMs) {
-    const ProcessMemory fresh = ReadProcessMemory();
+    const ProcessMemory fresh = ReadProcessMemoryInUse();
     resident_bytes_.store(fresh.resident_bytes, std::memory_order_relaxed);
     virtual_bytes_.store(fresh.virtual_bytes, std::memory_order_relaxed);
     read_at_ms_.store(now_ms, std::memory_order_relaxed);

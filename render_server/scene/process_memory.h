@@ -25,6 +25,9 @@ struct ProcessMemory {
 
 // This process's use now; zeros where /proc is unreadable.
 ProcessMemory ReadProcessMemory();
+// The same less the free memory malloc holds for reuse (mallinfo2's fordblks): what
+// live allocations take. MemoryCeiling checks this.
+ProcessMemory ReadProcessMemoryInUse();
 // Peak resident bytes so far (VmHWM of /proc/self/status); 0 where unreadable.
 uint64_t ReadPeakResidentBytes();
 
@@ -44,7 +47,7 @@ class MemoryCeiling {
   // std::invalid_argument when 0.
   explicit MemoryCeiling(uint64_t limit_bytes);
 
-  // "" when `bytes` more fit now, under limit_bytes (resident) and, where RLIMIT_AS is
+  // "" when `bytes` more fit now (ReadProcessMemoryInUse), under limit_bytes (resident) and, where RLIMIT_AS is
   // set, under it (address space, less a margin for thread stacks and libraries); else
   // why, naming the limit and the use: `what` ("x.png: 10 x 10 cells need about 2.0 MiB
   // to build") followed by ", but the server uses ...". Readings

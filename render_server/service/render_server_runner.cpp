@@ -71,6 +71,13 @@ RenderServer::RenderServer(const RenderServerOptions& options)
                               CameraMessageBytes(options.limits.max_camera_pixels)),
            service_->memory_ceiling().limit_bytes() / 8,
            static_cast<uint64_t>(std::numeric_limits<int>::max())}))),
+      // What one request may be: gRPC parses it before any handler can admit it, on as
+      // many threads as calls arrive at once, and a parsed message can take several
+      // times its wire size. Frames are small and scenes come in 1 MiB upload chunks, so
+      // 1/64 of the ceiling (at least 4 MiB) keeps a burst of large calls bounded.
+      max_receive_bytes_(static_cast<int>(std::clamp<uint64_t>(service_->memory_ceiling().limit_bytes() / 64,
+                                                               std::min<uint64_t>(4u << 20, max_message_bytes_),
+                                                               static_cast<uint64_t>(max_message_bytes_)))),
       drain_timeout_(options.drain_timeout) {
   grpc::EnableDefaultHealthCheckService(true);
   // Server reflection (grpc.reflection.v1alpha), so grpc_cli and grpcurl can list and
@@ -83,8 +90,11 @@ RenderServer::RenderServer(const RenderServerOptions& options)
   builder.SetSyncServerOption(grpc::ServerBuilder::SyncServerOption::MAX_POLLERS, 4);
   grpc::ResourceQuota quota("render_server");
   quota.SetMaxThreads(512);
+  // gRPC's own buffers (reads in flight) within a quarter of the ceiling: beyond it gRPC
+  // reclaims memory (ends calls) instead of growing.
+  quota.Resize(static_cast<size_t>(service_->memory_ceiling().limit_bytes() / 4));
   builder.SetResourceQuota(quota);
-  builder.SetMaxReceiveMessageSize(max_message_bytes_);
+  builder.SetMaxReceiveMessageSize(max_receive_bytes_);
   builder.SetMaxSendMessageSize(max_message_bytes_);
   if (!options.listen_address.empty()) {
     builder.AddListeningPort(options.listen_address, MakeServerCredentials(options.security),

@@ -77,7 +77,8 @@ class RenderServer {
   std::unique_ptr<ServerMetrics> metrics_;
   std::unique_ptr<RenderServiceImpl> service_;
   int port_ = 0;
-  int max_message_bytes_ = 0;
+  int max_message_bytes_ = 0;  // sent (a camera frame), and the in-process channel's
+  int max_receive_bytes_ = 0;  // received from a client
   std::chrono::milliseconds drain_timeout_;
   std::unique_ptr<grpc::Server> server_;
   std::atomic<bool> shut_down_{false};

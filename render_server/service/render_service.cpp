@@ -254,6 +254,13 @@ grpc::Status RenderServiceImpl::Guard(const char* rpc, Body&& body) {
     return body();
   } catch (const RenderStopped& stopped) {
     return StoppedStatus(stopped);
+  } catch (const std::bad_alloc&) {
+    // Admission should have refused it; the request fails, the server goes on.
+    std::fprintf(stderr, "render_server: %s request %llu ran out of memory\n", rpc,
+                 static_cast<unsigned long long>(request_id));
+    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
+                        std::string(rpc) + ": out of memory (request " + std::to_string(request_id) +
+                            "); the server is near its memory limit (--memory-limit-mb)");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_server: %s request %llu failed: %s\n", rpc,
                  static_cast<unsigned long long>(request_id), e.what());
@@ -342,8 +349,15 @@ grpc::Status RenderServiceImpl::LoadScene(grpc::ServerContext* context,
     status = grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "scene must be set");
   }
   if (status.ok()) {
-    status = RunOnWorker(context, "LoadScene",
-                         [&] { return DoLoadScene(request->scene(), "", response); });
+    status = RunOnWorker(context, "LoadScene", [&] {
+      return SceneStatus([&] {
+        // gRPC holds the request already: it counts until the scene is built.
+        const uint64_t bytes = request->ByteSizeLong();
+        SceneStore::Reservation held = scenes_.Reserve(
+            bytes, "LoadScene of " + FormatBytes(bytes) + " needs about " + FormatBytes(bytes) + " to hold");
+        return DoLoadScene(request->scene(), "", response);
+      });
+    });
   }
   Record("load_scene", status, start, 0);
   return status;

@@ -308,9 +308,11 @@ grpc::Status LoadSceneRequest(RenderClient& client, const v1::LoadSceneRequest& 
   return client.render().LoadScene(&context, request, &info);
 }
 
-// The server's largest message under this cap: min(256 MiB, memory limit / 8).
-uint64_t MaxMessageBytes(const ServerProcess& server) {
-  return std::min<uint64_t>(256 * kMiB, server.memory_limit_bytes() / 8);
+// The largest message the server takes from a client under this cap: 1/64 of its
+// memory limit (24 MiB at 1.5 GiB), at least 4 MiB, at most 256 MiB
+// (render_server_runner.cpp): gRPC parses a message before any handler can admit it.
+uint64_t MaxReceiveBytes(const ServerProcess& server) {
+  return std::clamp<uint64_t>(server.memory_limit_bytes() / 64, 4 * kMiB, 256 * kMiB);
 }
 
 // A LoadSceneRequest of a .asc whose content is `bytes` zeros (no header: a bad grid).
@@ -321,23 +323,36 @@ v1::LoadSceneRequest ZerosSceneRequest(const std::string& name, uint64_t bytes) 
   return request;
 }
 
+// 5 M points are 100 MB on the wire: over the receive limit, refused by gRPC unparsed.
 constexpr int kProfilePoints = 5'000'000;
+// 1 M points are 20 MB: under it, parsed, then refused by validation naming the field.
+constexpr int kParsedProfilePoints = 1'000'000;
 
 TEST_F(HostileCase, G_FiveMillionPointSoundSpeedProfile) {
   v1::SceneInfo flat;
   ASSERT_TRUE(client().LoadFlatScene(&flat).ok());
   const grpc::Status status = RenderSideScan(client(), ProfileRequest(flat.scene_id(), kProfilePoints));
-  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << status.error_message();
-  EXPECT_THAT(status.error_message(), AllOf(HasSubstr("spec.signal.water.sound_speed_profile has 5000000 points"),
-                                            HasSubstr("at most 4096")));
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << status.error_message();
+  EXPECT_THAT(status.error_message(), HasSubstr("larger than max"));
   ExpectServerSurvived("g 5M-point sound speed profile", CodeName(status.error_code()));
 }
 
-// 200 MiB is over the server's max receive of min(256 MiB, memory limit / 8) = 192 MiB
-// under this cap (200 MB, 190.7 MiB, would not be).
+TEST_F(HostileCase, G_OneMillionPointSoundSpeedProfile) {
+  v1::SceneInfo flat;
+  ASSERT_TRUE(client().LoadFlatScene(&flat).ok());
+  const v1::SideScanRequest request = ProfileRequest(flat.scene_id(), kParsedProfilePoints);
+  ASSERT_LT(request.ByteSizeLong(), MaxReceiveBytes(server()));
+  const grpc::Status status = RenderSideScan(client(), request);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << status.error_message();
+  EXPECT_THAT(status.error_message(), AllOf(HasSubstr("spec.signal.water.sound_speed_profile has 1000000 points"),
+                                            HasSubstr("at most 4096")));
+  ExpectServerSurvived("g 1M-point sound speed profile", CodeName(status.error_code()));
+}
+
+// 200 MiB is far over the server's max receive (24 MiB under this cap).
 TEST_F(HostileCase, G_LoadSceneOverTheMessageLimit) {
   constexpr uint64_t kContentBytes = 200 * kMiB;
-  ASSERT_GT(kContentBytes, MaxMessageBytes(server()));
+  ASSERT_GT(kContentBytes, MaxReceiveBytes(server()));
   const grpc::Status status = LoadSceneRequest(client(), ZerosSceneRequest("oversize.asc", kContentBytes));
   EXPECT_EQ(status.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << status.error_message();
   EXPECT_THAT(status.error_message(), HasSubstr("larger than max"));
@@ -346,18 +361,19 @@ TEST_F(HostileCase, G_LoadSceneOverTheMessageLimit) {
 }
 
 // Messages under the size limit are held and parsed by gRPC before any handler admits
-// them: a few at once near the limit (each alone is refused as a bad grid) must not add
-// up past the cap. Three were enough to end the server with std::bad_alloc.
-TEST_F(HostileCase, G_FourConcurrentLoadScenesNearTheMessageLimit) {
-  const v1::LoadSceneRequest request = ZerosSceneRequest("near_limit.asc", MaxMessageBytes(server()) - 8 * kMiB);
+// them: many at once near the limit (each alone is refused as a bad grid) must not add
+// up past the cap. With a limit of 1/8 of the ceiling, three of 184 MiB ended the server
+// with std::bad_alloc; the receive limit is now 1/64, so sixteen fit.
+TEST_F(HostileCase, G_SixteenConcurrentLoadScenesNearTheMessageLimit) {
+  const v1::LoadSceneRequest request = ZerosSceneRequest("near_limit.asc", MaxReceiveBytes(server()) - kMiB);
   const std::vector<grpc::Status> statuses =
-      CallConcurrently(4, [&](int) { return LoadSceneRequest(client(), request); });
+      CallConcurrently(16, [&](int) { return LoadSceneRequest(client(), request); });
   for (const grpc::Status& status : statuses) {
     EXPECT_THAT(status.error_code(), AnyOf(grpc::StatusCode::INVALID_ARGUMENT, grpc::StatusCode::RESOURCE_EXHAUSTED))
         << status.error_message();
   }
   std::printf("hostile: e.g. %s\n", statuses.front().error_message().c_str());
-  ExpectServerSurvived("g 4 x LoadScene of 184 MiB", CountCodes(statuses));
+  ExpectServerSurvived("g 16 x LoadScene of 23 MiB", CountCodes(statuses));
 }
 
 v1::CameraRequest FlatCameraRequest(const std::string& scene_id, uint32_t width_px, uint32_t height_px) {
@@ -414,20 +430,20 @@ grpc::Status RenderCamera(RenderClient& client, const v1::CameraRequest& request
   return client.render().RenderCamera(&context, request, &result);
 }
 
-// The same through a repeated field: 100 MB on the wire parse to ~350 MiB of messages
-// before validation counts the points, three at once past the cap once the camera's
-// contexts hold their buffers. The server must survive them and then render what it
-// rendered before (a 2048 x 2048 frame, ~170 MiB admitted), not keep the burst's address
-// space and refuse that frame against RLIMIT_AS.
-TEST_F(HostileCase, G_ThreeConcurrentFiveMillionPointProfiles) {
+// The same through a repeated field: 20 MB on the wire parse to ~70 MiB of messages
+// before validation counts the points, eight at once. The server must survive them and
+// then render what it rendered before (a 2048 x 2048 frame, ~170 MiB admitted), not keep
+// the burst's memory (which malloc keeps for reuse) counted against its limit and refuse
+// that frame.
+TEST_F(HostileCase, G_EightConcurrentMillionPointProfiles) {
   v1::SceneInfo flat;
   ASSERT_TRUE(client().LoadFlatScene(&flat).ok());
   const v1::CameraRequest camera = FlatCameraRequest(flat.scene_id(), 2048, 2048);
   const grpc::Status before = RenderCamera(client(), camera);
   ASSERT_TRUE(before.ok()) << before.error_message();
   const uint64_t virtual_before = server().VirtualBytes();
-  const v1::SideScanRequest request = ProfileRequest(flat.scene_id(), kProfilePoints);
-  const std::vector<grpc::Status> statuses = CallConcurrently(3, [&](int) { return RenderSideScan(client(), request); });
+  const v1::SideScanRequest request = ProfileRequest(flat.scene_id(), kParsedProfilePoints);
+  const std::vector<grpc::Status> statuses = CallConcurrently(8, [&](int) { return RenderSideScan(client(), request); });
   for (const grpc::Status& status : statuses) {
     EXPECT_THAT(status.error_code(), AnyOf(grpc::StatusCode::INVALID_ARGUMENT, grpc::StatusCode::RESOURCE_EXHAUSTED))
         << status.error_message();
@@ -437,7 +453,7 @@ TEST_F(HostileCase, G_ThreeConcurrentFiveMillionPointProfiles) {
   std::printf("hostile: address space %.0f MiB before the burst, %.0f MiB after; RSS after %.0f MiB\n",
               static_cast<double>(virtual_before) / kMiB, static_cast<double>(server().VirtualBytes()) / kMiB,
               static_cast<double>(server().ResidentBytes()) / kMiB);
-  ExpectServerSurvived("g 3 x 5M-point profile", CountCodes(statuses) + ", then camera " + CodeName(after.error_code()));
+  ExpectServerSurvived("g 8 x 1M-point profile", CountCodes(statuses) + ", then camera " + CodeName(after.error_code()));
 }
 
 TEST_F(HostileCase, H_SixteenConcurrentMaximalCameraFrames) {
