@@ -40,6 +40,8 @@ struct ElementBytes {
 constexpr ElementBytes kSceneBytes;
 constexpr double kSceneFixedBytes = 4 << 10;
 constexpr double kMeshFixedBytes = 512;
+// libpng's and zlib's state and OpenCV's decoder buffers, per decode (measured: ~35 KiB).
+constexpr double kPngDecoderBytes = 128 << 10;
 
 // What one file contributes: peak parse buffers and the meshes it yields.
 struct FilePart {
@@ -75,7 +77,7 @@ FilePart TerrainPart(const v1::SceneFile& file) {
       // The decoder gets a copy of the critical chunks; 8- or 16-bit counts per pixel.
       const bool sixteen_bit = content.size() > 24 && static_cast<unsigned char>(content[24]) == 16;
       part = GridPart(*size, sixteen_bit ? 2.0 : 1.0);
-      part.parse_bytes += static_cast<double>(content.size());
+      part.parse_bytes += static_cast<double>(content.size()) + kPngDecoderBytes;
     }
   } else if (extension == ".asc") {
     if (std::optional<GridSize> size = PeekEsriAsciiGridSize(content)) {

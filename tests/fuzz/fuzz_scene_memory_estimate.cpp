@@ -6,8 +6,11 @@
 //   - the estimate's vertex and triangle counts are >= the built scene's;
 //   - its held bytes are >= what the scene reports holding (Scene::memory_bytes);
 //   - its build bytes are >= the peak of heap bytes live during the build, measured with
-//     the sanitizer allocator's hooks, less kSlackBytes for the allocations of a fixed
-//     size (Embree's device, thread arenas);
+//     the sanitizer allocator's hooks, less kSlackBytes (4 KiB: a few small fixed-size
+//     allocations; what the libraries allocate once per process, about 600 KiB, is paid
+//     by a warm-up build of each format before the first measurement). Embree builds
+//     its BVH in memory it maps itself, which the hooks do not see: this checks the
+//     readers', CGAL's and the meshes' share (Embree's is measured in scene.h);
 //   - and within kFactor of that peak (plus kSlackBytes): the estimate counts every grid
 //     cell as data and every polygon corner as a triangle, so a grid that is mostly holes
 //     is estimated far above its mesh, but its build still allocates every cell (grid,
@@ -16,6 +19,10 @@
 #include <sanitizer/allocator_interface.h>
 
 #include <atomic>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -29,7 +36,7 @@
 namespace {
 
 constexpr uint64_t kBudgetBytes = 256ull << 20;
-constexpr uint64_t kSlackBytes = 16ull << 20;
+constexpr uint64_t kSlackBytes = 4u << 10;
 constexpr double kFactor = 64.0;
 
 std::atomic<int64_t> live_bytes{0};
@@ -78,6 +85,24 @@ bathyray::v1::SceneDescription SceneFor(uint8_t format, std::string_view content
   return scene;
 }
 
+// A small valid file of each format, for the warm-up.
+std::string WarmUpContent(uint8_t format) {
+  static const std::string kPng = [] {
+    std::vector<uchar> bytes;
+    cv::imencode(".png", cv::Mat(2, 2, CV_16UC1, cv::Scalar(1000)), bytes);
+    return std::string(bytes.begin(), bytes.end());
+  }();
+  switch (format % 6) {
+    case 0: return std::string(kSeabed);
+    case 1: return kPng;
+    case 2: return "0 0 -20\n10 0 -20\n0 10 -20\n10 10 -21\n";
+    case 3: return "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    case 4: return "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                   "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    default: return "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -95,6 +120,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   if (std::max(estimate.build_bytes, estimate.held_bytes) > kBudgetBytes) return 0;  // refused
 
+  static const bool warmed_up = [] {
+    // What the readers and Embree allocate once per process is not the scene's.
+    for (uint8_t format = 0; format < 6; ++format) {
+      std::string ignored;
+      try {
+        bathyray::BuildScene(SceneFor(format, WarmUpContent(format), &ignored));
+      } catch (const std::exception&) {
+      }
+    }
+    return true;
+  }();
+  (void)warmed_up;
   std::shared_ptr<const bathyray::Scene> built;
   const int64_t before = live_bytes.load();
   peak_bytes.store(before);
