@@ -78,10 +78,13 @@ TEST(MessageFileTest, EmptyAndMissingFiles) {
 TEST(MessageFileTest, AliasExpansionIsBounded) {
   std::string yaml = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
   for (int level = 1; level <= 8; ++level) {
-    const std::string below = "*a" + std::to_string(level - 1);
-    yaml += "a" + std::to_string(level) + ": &a" + std::to_string(level) + " [" + below;
-    for (int i = 1; i < 10; ++i) yaml += ", " + below;
-    yaml += "]\n";
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on
+    // "literal" + std::string temporaries here.
+    const std::string level_name = std::to_string(level);
+    const std::string below = std::string("*a").append(std::to_string(level - 1));
+    yaml.append("a").append(level_name).append(": &a").append(level_name).append(" [").append(below);
+    for (int i = 1; i < 10; ++i) yaml.append(", ").append(below);
+    yaml.append("]\n");
   }
   v1::VehicleSpec spec;
   EXPECT_THAT([&] { ParseMessageText(yaml, "laughs.yaml", &spec); },
@@ -91,11 +94,11 @@ TEST(MessageFileTest, AliasExpansionIsBounded) {
 
 TEST(MessageFileTest, DeepNestingIsRefusedNamingTheLimit) {
   v1::VehicleSpec spec;
-  const std::string json = "{\"name\": " + std::string(100, '[') + std::string(100, ']') + "}";
+  const std::string json = std::string("{\"name\": ").append(100, '[').append(100, ']').append("}");
   EXPECT_THAT([&] { ParseMessageText(json, "deep.json", &spec); },
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("deep.json: nested deeper than 64 levels")));
   std::string yaml = "name:";
-  for (int i = 0; i < 100; ++i) yaml += "\n" + std::string(2 * i + 2, ' ') + "- ";
+  for (int i = 0; i < 100; ++i) yaml.append("\n").append(2 * i + 2, ' ').append("- ");
   yaml += "x\n";
   EXPECT_THAT([&] { ParseMessageText(yaml, "deep.yaml", &spec); },
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("nested deeper than 64 levels")));
@@ -103,7 +106,7 @@ TEST(MessageFileTest, DeepNestingIsRefusedNamingTheLimit) {
 
 TEST(MessageFileTest, OversizedFileIsRefusedBeforeParsing) {
   v1::VehicleSpec spec;
-  const std::string text = "name: " + std::string(kMaxMessageFileBytes, 'x');
+  const std::string text = std::string("name: ").append(kMaxMessageFileBytes, 'x');
   EXPECT_THAT([&] { ParseMessageText(text, "big.yaml", &spec); },
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("big.yaml: " + std::to_string(text.size()) +
                                                                      " bytes; a scenario, vehicle or spec file may "
