@@ -370,7 +370,7 @@ TEST(SceneStoreAdmissionTest, CameraContextsAreCountedInTheHeldScene) {
 }
 
 TEST(SceneStoreAdmissionTest, CeilingRefusesWhatTheProcessCannotHold) {
-  const MemoryCeiling ceiling(ReadProcessMemory().resident_bytes + (1u << 20));
+  const MemoryCeiling ceiling(ReadProcessMemoryInUse().resident_bytes + (1u << 20));
   SceneStoreOptions options;
   options.ceiling = &ceiling;
   SceneStore store("", 8, 1ull << 30, options);
