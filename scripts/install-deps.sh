@@ -16,7 +16,8 @@ PACKAGES=(
   nlohmann-json3-dev                  # JSON output
   libtbb-dev                          # worker parallelism
   libcli11-dev                        # command lines
-  libssl-dev                          # SHA-256 scene content hashes
+  libssl-dev                          # SHA-256 scene content hashes; TLS of /metrics and the console
+  zlib1g-dev                          # tests/hostile writes its PNG bombs with zlib
   gnuplot-nox                         # benchmark report plots (scripts/bench.sh)
   prometheus-cpp-dev                  # render_server --metrics-port (Prometheus text format)
   clang libclang-rt-14-dev            # libFuzzer targets (tests/fuzz, scripts/fuzz.sh)
