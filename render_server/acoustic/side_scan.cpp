@@ -171,8 +171,13 @@ SideScanParams MakeSideScanParams(const v1::SideScanSpec& spec) {
 }
 
 uint64_t SideScanRayBudget(const SideScanParams& params) {
+  return SideScanRayBudget(params.rays_per_sample, params.samples);
+}
+
+uint64_t SideScanRayBudget(uint32_t rays_per_sample, uint32_t samples_per_channel) {
+  const uint64_t per_sample = rays_per_sample == 0 ? kDefaultRaysPerSample : rays_per_sample;
   // Steep part <= rays_per_sample * (samples + 1); shallow part <= rays_per_sample * samples.
-  return 2ull * (2ull * params.rays_per_sample * params.samples + params.rays_per_sample + 1);
+  return 2ull * (2ull * per_sample * samples_per_channel + per_sample + 1);
 }
 
 void RenderSideScan(const Scene& scene, const RigidTransform& X_WB, const SideScanParams& params,

@@ -64,5 +64,8 @@ void RenderSideScan(const Scene& scene, const RigidTransform& X_WB, const SideSc
 
 // Upper bound on the rays one ping traces, for request limits.
 uint64_t SideScanRayBudget(const SideScanParams& params);
+// The same from the spec's two numbers (rays_per_sample 0 means the default), without
+// building the beam samplers: validation and memory admission run it on every request.
+uint64_t SideScanRayBudget(uint32_t rays_per_sample, uint32_t samples_per_channel);
 
 }  // namespace bathyray

@@ -56,7 +56,7 @@ class MemoryCeiling {
 
   uint64_t limit_bytes() const { return limit_bytes_; }
 
-  static constexpr int64_t kRefreshMs = 5;
+  static constexpr int64_t kRefreshMs = 50;
   // Address space kept free under RLIMIT_AS for what admission does not see.
   static constexpr uint64_t kAddressSpaceMarginBytes = 128ull << 20;
 

@@ -51,7 +51,7 @@ uint64_t RequestMemoryBytes(const v1::SideScanRequest& request) {
   const double samples = 2.0 * spec.samples_per_channel();
   // dB (float) and quantised (uint32) per sample; with truth a SampleTruth message each.
   const double per_sample = 4.0 + 4.0 + (spec.ground_truth() ? 160.0 : 0.0);
-  const double rays = static_cast<double>(SideScanRayBudget(MakeSideScanParams(spec)));
+  const double rays = static_cast<double>(SideScanRayBudget(spec.rays_per_sample(), spec.samples_per_channel()));
   return Served(samples * per_sample, samples * 16.0 + kRayScratchBytes * rays);
 }
 

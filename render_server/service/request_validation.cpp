@@ -170,7 +170,7 @@ grpc::Status ValidateSideScanRequest(const v1::SideScanRequest& request, const S
   if (!(status = CheckSonarCommon(spec.along_track(), spec.across_track(), spec.signal(), f)).ok()) {
     return status;
   }
-  const uint64_t rays = SideScanRayBudget(MakeSideScanParams(spec));
+  const uint64_t rays = SideScanRayBudget(spec.rays_per_sample(), spec.samples_per_channel());
   if (rays > limits.max_rays_per_request) {
     std::ostringstream os;
     os << Join(f, "rays_per_sample") << " " << spec.rays_per_sample() << " x samples_per_channel "
