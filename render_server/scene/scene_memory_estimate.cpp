@@ -123,12 +123,13 @@ FilePart ObjectPart(const v1::SceneFile& file) {
   return part;
 }
 
-uint64_t Saturated(double bytes) {
-  constexpr double kMax = 9.2e18;
-  return bytes >= kMax ? static_cast<uint64_t>(kMax) : static_cast<uint64_t>(std::ceil(bytes));
-}
-
 }  // namespace
+
+uint64_t SaturatedBytes(double bytes) {
+  constexpr double kMax = 9.2e18;
+  if (!(bytes < kMax)) return static_cast<uint64_t>(kMax);
+  return bytes <= 0.0 ? 0 : static_cast<uint64_t>(std::ceil(bytes));
+}
 
 SceneMemoryEstimate EstimateSceneMemory(const v1::SceneDescription& scene, int camera_contexts) {
   const ElementBytes& b = kSceneBytes;
@@ -183,11 +184,11 @@ SceneMemoryEstimate EstimateSceneMemory(const v1::SceneDescription& scene, int c
   // The scene's fixed parts: its info, names, Embree's geometry objects.
   const double fixed = kSceneFixedBytes + kMeshFixedBytes * (1.0 + split_copies + scene.objects_size());
   // Peak: the largest file's parse buffers, every mesh, Embree while it builds.
-  estimate.build_bytes = Saturated(fixed + parse_peak + meshes + embree + embree_build);
-  estimate.camera_bytes = Saturated(camera);
-  estimate.held_bytes = Saturated(fixed + meshes + embree + camera);
-  estimate.vertices = Saturated(vertices);
-  estimate.triangles = Saturated(triangles);
+  estimate.build_bytes = SaturatedBytes(fixed + parse_peak + meshes + embree + embree_build);
+  estimate.camera_bytes = SaturatedBytes(camera);
+  estimate.held_bytes = SaturatedBytes(fixed + meshes + embree + camera);
+  estimate.vertices = SaturatedBytes(vertices);
+  estimate.triangles = SaturatedBytes(triangles);
   return estimate;
 }
 

@@ -52,6 +52,10 @@ struct SceneMemoryEstimate {
 // what is wrong with it.
 SceneMemoryEstimate EstimateSceneMemory(const v1::SceneDescription& scene, int camera_contexts);
 
+// bytes rounded up to a whole number, saturating at 9.2e18 (also for NaN): estimates
+// of absurd inputs stay comparable with a budget.
+uint64_t SaturatedBytes(double bytes);
+
 // "14.2 GiB", "812 MiB", "4.0 KiB", "512 B": binary units, three significant digits.
 std::string FormatBytes(uint64_t bytes);
 

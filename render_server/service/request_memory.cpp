@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "render_server/acoustic/multibeam.h"
+#include "render_server/acoustic/range_bins.h"
 #include "render_server/acoustic/side_scan.h"
 #include "render_server/scene/scene_memory_estimate.h"
 
@@ -21,27 +22,16 @@ constexpr auto kPollInterval = std::chrono::milliseconds(50);
 // A stream waits at most this long for memory before the frame is refused.
 constexpr auto kMaxWait = std::chrono::seconds(30);
 
-uint64_t Saturated(double bytes) {
-  constexpr double kMax = 9.2e18;
-  if (!(bytes >= 0.0)) return static_cast<uint64_t>(kMax);
-  return bytes >= kMax ? static_cast<uint64_t>(kMax) : static_cast<uint64_t>(std::ceil(bytes));
-}
-
 // A result is held once by the worker and once as the serialized reply.
 uint64_t Served(double result_bytes, double scratch_bytes) {
-  return Saturated(2.0 * (kReplyBaseBytes + result_bytes) + scratch_bytes);
-}
-
-double RangeBins(double max_range_m, double resolution_m) {
-  if (!(resolution_m > 0.0)) return 1.0;
-  return std::ceil(max_range_m / resolution_m);
+  return SaturatedBytes(2.0 * (kReplyBaseBytes + result_bytes) + scratch_bytes);
 }
 
 }  // namespace
 
 uint64_t RequestMemoryBytes(const v1::EchoSounderRequest& request) {
   const v1::EchoSounderSpec& spec = request.spec();
-  const double bins = RangeBins(spec.max_range_m(), spec.range_resolution_m());
+  const double bins = RangeBinCount(spec.max_range_m(), spec.range_resolution_m());
   // Envelope (float) in the result, energy per bin (double) while accumulating.
   return Served(4.0 * bins, 8.0 * bins + kRayScratchBytes * spec.ray_count());
 }
@@ -58,7 +48,7 @@ uint64_t RequestMemoryBytes(const v1::SideScanRequest& request) {
 uint64_t RequestMemoryBytes(const v1::MultibeamRequest& request) {
   const v1::MultibeamSpec& spec = request.spec();
   const double beams = spec.beam_count();
-  const double bins = RangeBins(spec.max_range_m(), spec.range_resolution_m());
+  const double bins = RangeBinCount(spec.max_range_m(), spec.range_resolution_m());
   const double rays = beams * (spec.rays_per_beam() == 0 ? kDefaultRaysPerBeam : spec.rays_per_beam());
   // A MultibeamBeam message per beam; the water column image (float) and its accumulator.
   const double image = spec.water_column() ? beams * bins * 4.0 : 0.0;
@@ -83,7 +73,7 @@ uint64_t RequestMemoryBytes(const v1::RenderRequest& request) {
     case v1::RenderRequest::kCamera: return RequestMemoryBytes(request.camera());
     case v1::RenderRequest::SENSOR_NOT_SET: break;
   }
-  return Saturated(kReplyBaseBytes);
+  return SaturatedBytes(kReplyBaseBytes);
 }
 
 RequestMemoryBudget::RequestMemoryBudget(uint64_t capacity_bytes, const MemoryCeiling* ceiling)
