@@ -11,6 +11,14 @@ endif()
 option(BATHYRAY_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(BATHYRAY_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BATHYRAY_BUILD_BENCH "Build the benchmarks in bench/" ON)
+# The console page ships built (dynamics_client/ui/www); ON rebuilds it from its sources
+# (dynamics_client/ui/web) with Node.js and the npm packages scripts/install-deps.sh
+# installs. Nothing else needs Node.js or npm.
+option(BATHYRAY_CONSOLE "Rebuild the browser console page from its sources (needs Node.js)" OFF)
+
+# libbathyray_render_service.so (the embedded service dynamics_client loads) links the
+# server's static libraries, so everything is position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_program(BATHYRAY_CCACHE ccache)
 if(BATHYRAY_CCACHE)
@@ -44,6 +52,46 @@ add_library(bathyray_warnings INTERFACE)
 target_compile_options(bathyray_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   -Wnon-virtual-dtor -Wno-missing-field-initializers $<$<BOOL:${BATHYRAY_WERROR}>:-Werror>)
 add_library(bathyray::warnings ALIAS bathyray_warnings)
+
+# One static library per source folder, named bathyray_<folder> (alias bathyray::<folder>),
+# from that folder's .cpp files (RECURSE: its subfolders too). DEPENDS lists the other
+# folders' targets it may use (PUBLIC: its headers include theirs), LIBS the external
+# libraries (PRIVATE). The layering test (tests/layering) checks every #include against
+# these declarations and the rules of the layers; it reads them from
+# ${CMAKE_BINARY_DIR}/layering/targets.txt, written here.
+set(BATHYRAY_LAYERING_FILE ${CMAKE_BINARY_DIR}/layering/targets.txt)
+file(WRITE ${BATHYRAY_LAYERING_FILE} "")
+function(bathyray_folder_library name)
+  cmake_parse_arguments(ARG "RECURSE" "FOLDER" "EXCLUDE;DEPENDS;LIBS;PUBLIC_LIBS" ${ARGN})
+  set(folder ${CMAKE_CURRENT_SOURCE_DIR})
+  if(ARG_FOLDER)
+    set(folder ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_FOLDER})
+  endif()
+  if(ARG_RECURSE)
+    file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${folder}/*.cpp)
+  else()
+    file(GLOB srcs CONFIGURE_DEPENDS ${folder}/*.cpp)
+  endif()
+  foreach(excluded ${ARG_EXCLUDE})
+    list(FILTER srcs EXCLUDE REGEX "/${excluded}$")
+  endforeach()
+  set(target bathyray_${name})
+  add_library(${target} STATIC ${srcs})
+  add_library(bathyray::${name} ALIAS ${target})
+  set(deps)
+  foreach(dep ${ARG_DEPENDS})
+    list(APPEND deps bathyray_${dep})
+  endforeach()
+  target_link_libraries(${target} PUBLIC ${deps} ${ARG_PUBLIC_LIBS}
+                        PRIVATE ${ARG_LIBS} bathyray::warnings)
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${folder})
+  set(recurse 0)
+  if(ARG_RECURSE)
+    set(recurse 1)
+  endif()
+  string(REPLACE ";" " " deps_text "${ARG_DEPENDS}")
+  file(APPEND ${BATHYRAY_LAYERING_FILE} "${name} ${rel} ${recurse} ${deps_text}\n")
+endfunction()
 
 add_subdirectory(proto)
 add_subdirectory(render_server)

@@ -24,14 +24,26 @@ foreach(proto_file ${BATHYRAY_PROTO_FILES})
   list(APPEND BATHYRAY_PROTO_SRCS ${outputs})
 endforeach()
 
-# Generated code, compiled without our warning flags.
-add_library(bathyray_proto_gen STATIC ${BATHYRAY_PROTO_SRCS})
-target_include_directories(bathyray_proto_gen PUBLIC $<BUILD_INTERFACE:${BATHYRAY_PROTO_OUT}>)
-target_link_libraries(bathyray_proto_gen PUBLIC PkgConfig::GRPCPP)
+# libbathyray_schema.so: the generated code, compiled without our warning flags. Shared,
+# so that dynamics_client and the render service module it loads at run time
+# (render_service_module.h) register the schema with protobuf once.
+add_library(bathyray_schema SHARED ${BATHYRAY_PROTO_SRCS})
+target_include_directories(bathyray_schema PUBLIC $<BUILD_INTERFACE:${BATHYRAY_PROTO_OUT}>)
+target_link_libraries(bathyray_schema PUBLIC PkgConfig::GRPCPP)
+set_target_properties(bathyray_schema PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
-add_library(bathyray_proto STATIC frames.cpp proto_conversions.cpp content_hash.cpp message_file.cpp)
-add_library(bathyray::proto ALIAS bathyray_proto)
+# bathyray::proto, the common layer every other target shares: frames and units
+# (frames.h, vehicle_state.h, proto_conversions.h), checks (checks.h), text scanning,
+# message files, content hashes and scene upload bundles, the security files, the
+# sibling tools and the tools' main. It includes nothing of render_server/ or
+# dynamics_client/.
+bathyray_folder_library(proto
+  PUBLIC_LIBS bathyray_schema Eigen3::Eigen
+  LIBS OpenSSL::Crypto yaml-cpp CLI11::CLI11)
 target_include_directories(bathyray_proto PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(bathyray_proto
-  PUBLIC bathyray_proto_gen Eigen3::Eigen
-  PRIVATE OpenSSL::Crypto yaml-cpp bathyray::warnings)
+set_source_files_properties(sibling_tool.cpp PROPERTIES COMPILE_DEFINITIONS
+  BATHYRAY_TOOLS_DIR="${CMAKE_BINARY_DIR}/dynamics_client")
+add_library(bathyray::common ALIAS bathyray_proto)
+
+# bathyray::http: the civetweb endpoint of /metrics and the browser console.
+add_subdirectory(http)

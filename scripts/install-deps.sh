@@ -26,6 +26,7 @@ PACKAGES=(
   libpugixml-dev                      # SubSim XML files
   libcivetweb-dev                     # HTTP + WebSocket: browser console (run --ui-port), /metrics
   chromium curl                       # browser console tests (headless, tests/ui)
+  time python3                        # benchmarks (/usr/bin/time -v), layering test
 )
 
 SUDO=""
@@ -36,7 +37,9 @@ for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
-# Node.js and npm bundle the console page (the machine's own, else Debian's).
+# Node.js and npm: only for the tests and for rebuilding the console page from its
+# sources (the built page ships in dynamics_client/ui/www; no build needs them). The
+# machine's own, else Debian's.
 command -v node >/dev/null 2>&1 || missing+=(nodejs)
 command -v npm >/dev/null 2>&1 || missing+=(npm)
 
@@ -50,8 +53,10 @@ else
 fi
 
 # The console's front-end packages, exactly as locked (from the npm registry; nothing
-# else is fetched): OpenLayers, uPlot, Bootstrap, esbuild (bundles them at build time)
-# and playwright-core (drives Debian's chromium in the tests; it downloads no browser).
+# else is fetched), for the tests: playwright-core drives Debian's chromium (it
+# downloads no browser), and esbuild with OpenLayers, uPlot and Bootstrap rebuilds the
+# page to check that the shipped one is its build (tests/ui/bundle_fresh.sh, or
+# cmake -DBATHYRAY_CONSOLE=ON).
 web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/dynamics_client/ui/web"
 if [ ! -f "$web/node_modules/.package-lock.json" ] || [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
   echo "install-deps: npm ci in $web"

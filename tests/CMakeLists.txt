@@ -45,6 +45,25 @@ bathyray_add_test_binary(render_server_tests render_server bathyray::render_serv
 bathyray_add_test_binary(dynamics_client_tests dynamics_client bathyray::dynamics_client
   bathyray::render_server opencv_core opencv_imgcodecs OpenSSL::SSL OpenSSL::Crypto)
 
+# The embedded service module and the sibling tools the client tests reach.
+add_dependencies(dynamics_client_tests bathyray_render_service dynamics_client-import
+  dynamics_client-dataset)
+
+# The layering the build declares (CMakeLists.txt: bathyray_folder_library), checked
+# against every #include; the checker's own self-test first.
+add_test(NAME layering.self_test
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py --self-test)
+add_test(NAME layering.includes
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.py
+          --source-dir ${PROJECT_SOURCE_DIR} --targets ${BATHYRAY_LAYERING_FILE})
+# The thin client links no renderer (ldd).
+add_test(NAME layering.thin_client_ldd
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/thin_client_ldd.sh
+          $<TARGET_FILE:dynamics_client> $<TARGET_FILE:bathyray_render_service>)
+# The shipped console page is the build of its sources.
+add_test(NAME ui.bundle_fresh
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ui/bundle_fresh.sh ${PROJECT_SOURCE_DIR})
+
 add_test(NAME e2e.remote_equals_embedded
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/remote_equals_embedded.sh
           $<TARGET_FILE:render_server> $<TARGET_FILE:dynamics_client> ${PROJECT_SOURCE_DIR})

@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "dynamics_client/dynamics/vehicle_state.h"
+#include "proto/vehicle_state.h"
 
 namespace bathyray {
 

@@ -50,16 +50,4 @@ Vector6d ThrusterWrench(const ThrusterModel& thruster, double rpm) {
                                   AffineTorque(thruster, n_rpm));
 }
 
-Vector6d TotalThrusterWrench(const VehicleModel& model, std::span<const double> rpm) {
-  if (rpm.size() != model.thrusters.size()) {
-    std::ostringstream os;
-    os << "vehicle " << model.name << ": expected " << model.thrusters.size()
-       << " thruster rpm values (model order), got " << rpm.size();
-    throw std::invalid_argument(os.str());
-  }
-  Vector6d total = Vector6d::Zero();
-  for (std::size_t i = 0; i < rpm.size(); ++i) total += ThrusterWrench(model.thrusters[i], rpm[i]);
-  return total;
-}
-
 }  // namespace bathyray

@@ -10,8 +10,8 @@
 
 #include <span>
 
-#include "dynamics_client/dynamics/vehicle_model.h"
-#include "dynamics_client/dynamics/vehicle_state.h"
+#include "dynamics_client/actuators/thruster_model.h"
+#include "proto/vehicle_state.h"
 
 namespace bathyray {
 
@@ -31,10 +31,5 @@ Vector6d ThrusterWrenchFromThrust(const ThrusterModel& thruster, double thrust_n
 // The wrench of one affine thruster at rpm, which is saturated to [-max_rpm, max_rpm]
 // when max_rpm > 0. Throws std::invalid_argument if rpm is not finite.
 Vector6d ThrusterWrench(const ThrusterModel& thruster, double rpm);
-
-// The sum over model.thrusters, each taken as affine; rpm[i] commands
-// model.thrusters[i]. Throws std::invalid_argument if rpm.size() !=
-// model.thrusters.size() or an rpm is not finite.
-Vector6d TotalThrusterWrench(const VehicleModel& model, std::span<const double> rpm);
 
 }  // namespace bathyray

@@ -6,20 +6,21 @@
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "dynamics_client/cmd/dataset_command.h"
-#include "dynamics_client/cmd/import_command.h"
 #include "dynamics_client/cmd/render_command.h"
-#include "dynamics_client/cmd/stop_signal.h"
+#include "dynamics_client/mission/stop_signal.h"
 #include "dynamics_client/control/control_hook_chain.h"
 #include "dynamics_client/control/control_port.h"
 #include "dynamics_client/mission/mission_runner.h"
 #include "dynamics_client/mission/run_setup.h"
 #include "dynamics_client/transport/render_connection.h"
 #include "dynamics_client/ui/console_session.h"
+#include "proto/sibling_tool.h"
 
 namespace bathyray {
 namespace {
@@ -86,6 +87,20 @@ void WritePortFile(const std::string& path, int port) {
 }  // namespace
 
 int DynamicsClientMain(int argc, char** argv) {
+  // git-style: `dynamics_client dataset|import ...` runs dynamics_client-dataset|-import
+  // with the same words (proto/sibling_tool.h).
+  for (const char* tool : {"dataset", "import"}) {
+    if (argc >= 2 && std::string(argv[1]) == tool) {
+      try {
+        const std::string path = RequireSiblingTool(std::string("dynamics_client-") + tool,
+                                                    std::string("dynamics_client ") + tool);
+        return RunTool(path, std::vector<std::string>(argv, argv + argc));
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "dynamics_client: %s\n", e.what());
+        return 1;
+      }
+    }
+  }
   CLI::App app{"Bathyray dynamics client: flies an AUV and requests its sensor frames "
                "from render servers (or the embedded render service)."};
   app.require_subcommand(1);
@@ -188,8 +203,12 @@ int DynamicsClientMain(int argc, char** argv) {
   render->add_option("--mask", render_options.mask_path, "camera: object-id mask, 16-bit .png");
   add_farm_options(render);
 
-  ImportCommand import_command(app);
-  DatasetCommand dataset_command(app);
+  // Listed in --help; run by their own executables (above).
+  app.add_subcommand("import", "convert NEPTUNE or SubSim files to Bathyray files "
+                               "(dynamics_client-import)")->allow_extras();
+  app.add_subcommand("dataset", "generate a labelled synthetic side-scan, multibeam and camera dataset "
+                                "(dynamics_client-dataset)")
+      ->allow_extras();
 
   try {
     app.parse(argc, argv);
@@ -198,8 +217,6 @@ int DynamicsClientMain(int argc, char** argv) {
   }
 
   try {
-    if (import_command.parsed()) return import_command.Run();
-    if (dataset_command.parsed()) return dataset_command.Run();
     if (*run) {
       RunSetup setup;
       if (!scenario_path.empty()) {
@@ -282,7 +299,7 @@ int DynamicsClientMain(int argc, char** argv) {
         console_options.tls_key_file = ui_tls_key;
         console_options.out_dir = out_dir;
         console_options.control_port = !control_port.empty();
-        console = std::make_unique<ConsoleSession>(setup, console_options);
+        console = std::make_unique<ConsoleSession>(setup, *connection, console_options);
         const std::string host = ui_address.substr(0, ui_address.rfind(':'));
         // The token itself is not printed (logs): it is the file's.
         std::printf("console %s://%s:%d/%s\n", console->server().tls() ? "https" : "http",

@@ -14,10 +14,10 @@
 #include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/output/camera_log.h"
 #include "dynamics_client/sensors/default_specs.h"
+#include "dynamics_client/transport/scene_calls.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
-#include "render_server/scene/scene_builder.h"
-#include "render_server/scene/scene_bundle.h"
+#include "proto/scene_upload.h"
 
 namespace bathyray {
 namespace {
@@ -153,17 +153,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     return ChunkSceneBundle(scene, ComputeSceneId(scene));
   }();
   v1::SceneInfo info;
-  const auto load_scene = [&] {
-    grpc::ClientContext context;
-    PrepareCall(connection, &context);
-    std::unique_ptr<grpc::ClientWriter<v1::SceneUploadChunk>> writer =
-        connection.stub().UploadScene(&context, &info);
-    for (const v1::SceneUploadChunk& chunk : bundle) {
-      if (!writer->Write(chunk)) break;  // the server answered early: Finish says why
-    }
-    writer->WritesDone();
-    CheckStatus("UploadScene", writer->Finish());
-  };
+  const auto load_scene = [&] { CheckStatus("UploadScene", UploadSceneBundle(connection, bundle, &info)); };
   load_scene();
   // With several servers, round_robin may send the frame to one that lacks the scene
   // (NOT_FOUND): load it there too and ask again; consecutive calls go to different

@@ -23,7 +23,7 @@
 #include "bathyray/v1/render_service.pb.h"
 #include "dynamics_client/actuators/actuator_commands.h"
 #include "dynamics_client/dynamics/vehicle_model.h"
-#include "dynamics_client/dynamics/vehicle_state.h"
+#include "proto/vehicle_state.h"
 
 namespace bathyray {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "proto/message_file.h"
-#include "render_server/acoustic/seabed_material.h"
+#include "proto/seabed_material.h"
 #include "render_server/scene/object_mesh.h"
 #include "render_server/scene/scene_error.h"
 #include "render_server/scene/triangle_mesh.h"

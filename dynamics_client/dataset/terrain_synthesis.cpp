@@ -6,10 +6,10 @@
 #include <stdexcept>
 
 #include "proto/message_file.h"
-#include "render_server/acoustic/seabed_material.h"
+#include "proto/seabed_material.h"
 #include "render_server/scene/esri_ascii_grid.h"
 #include "render_server/scene/png_heightmap.h"
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 namespace {

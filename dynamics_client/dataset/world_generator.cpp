@@ -13,10 +13,10 @@
 
 #include "proto/proto_conversions.h"
 #include "proto/random.h"
-#include "render_server/acoustic/seabed_material.h"
+#include "proto/seabed_material.h"
 #include "render_server/camera/jerlov_water.h"
 #include "render_server/scene/elevation_grid.h"
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 namespace {

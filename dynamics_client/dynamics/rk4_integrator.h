@@ -7,7 +7,7 @@
 #pragma once
 
 #include "dynamics_client/dynamics/vehicle_model.h"
-#include "dynamics_client/dynamics/vehicle_state.h"
+#include "proto/vehicle_state.h"
 
 namespace bathyray {
 

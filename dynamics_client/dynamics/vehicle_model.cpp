@@ -12,7 +12,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
-#include "dynamics_client/dynamics/invalid_argument.h"
+#include "proto/checks.h"
 #include "dynamics_client/dynamics/skew.h"
 #include "dynamics_client/environment/environment_model.h"
 

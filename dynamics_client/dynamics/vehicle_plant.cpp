@@ -9,9 +9,9 @@
 
 #include "dynamics_client/actuators/fin.h"
 #include "dynamics_client/actuators/thruster.h"
-#include "dynamics_client/actuators/thruster_allocation.h"
+#include "dynamics_client/dynamics/thruster_allocation.h"
 #include "dynamics_client/dynamics/fossen_dynamics.h"
-#include "dynamics_client/dynamics/invalid_argument.h"
+#include "proto/checks.h"
 #include "dynamics_client/dynamics/skew.h"
 #include "proto/frames.h"
 

@@ -31,7 +31,7 @@
 
 #include "dynamics_client/actuators/actuator_commands.h"
 #include "dynamics_client/dynamics/vehicle_model.h"
-#include "dynamics_client/dynamics/vehicle_state.h"
+#include "proto/vehicle_state.h"
 #include "dynamics_client/environment/environment_model.h"
 #include "dynamics_client/environment/ocean_current.h"
 

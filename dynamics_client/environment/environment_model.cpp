@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "dynamics_client/dynamics/invalid_argument.h"
+#include "proto/checks.h"
 
 namespace bathyray {
 namespace {

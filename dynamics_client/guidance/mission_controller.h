@@ -30,7 +30,7 @@
 #include "bathyray/v1/mission.pb.h"
 #include "dynamics_client/actuators/actuator_commands.h"
 #include "dynamics_client/dynamics/vehicle_model.h"
-#include "dynamics_client/dynamics/vehicle_state.h"
+#include "proto/vehicle_state.h"
 #include "dynamics_client/environment/environment_model.h"
 #include "dynamics_client/guidance/autopilots.h"
 

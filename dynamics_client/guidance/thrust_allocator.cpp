@@ -9,7 +9,7 @@
 #include <Eigen/QR>
 
 #include "dynamics_client/actuators/thruster.h"
-#include "dynamics_client/actuators/thruster_allocation.h"
+#include "dynamics_client/dynamics/thruster_allocation.h"
 
 namespace bathyray {
 namespace {

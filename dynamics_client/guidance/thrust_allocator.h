@@ -25,7 +25,7 @@
 #include <Eigen/Core>
 
 #include "dynamics_client/dynamics/vehicle_model.h"
-#include "dynamics_client/dynamics/vehicle_state.h"
+#include "proto/vehicle_state.h"
 
 namespace bathyray {
 

@@ -2,7 +2,7 @@
 
 #include "dynamics_client/import/assimp_reader.h"
 #include "dynamics_client/import/vrml_reader.h"
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 

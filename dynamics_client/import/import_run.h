@@ -1,28 +1,29 @@
-// `run` on the originals: a SubSim .sub, a NEPTUNE project (folder, .MON, .UUV or .DYN)
-// as the scenario, or a .DYN/.UUV as a vehicle file, converted in memory by the
-// importers (neptune_import.h, subsim_import.h) and validated like any run. The import
-// report is printed to stderr so that nothing unmapped passes unnoticed.
+// The import half of `run` on the originals (dynamics_client/mission/imported_run.h): a
+// SubSim .sub, a NEPTUNE project (folder, .MON, .UUV or .DYN) or a .DYN/.UUV vehicle
+// file converted in memory into the messages the thin client flies. The import report
+// is printed to stderr so that nothing unmapped passes unnoticed. dynamics_client-import
+// answers with these (--emit-run, --emit-vehicle).
 #pragma once
 
 #include <string>
 
-#include "bathyray/v1/vehicle.pb.h"
+#include "bathyray/v1/imported_run.pb.h"
 #include "dynamics_client/import/import_result.h"
 #include "dynamics_client/mission/run_setup.h"
 
 namespace bathyray {
 
-// True when LoadScenarioRun should import `path` instead of reading YAML/JSON.
-bool IsImportableScenario(const std::string& path);
+// The messages of an ImportResult already in memory (scene contents included).
+v1::ImportedRun ImportedRunFromResult(const ImportResult& result);
 
-// Imports and builds the run; a .MON takes the .UUV files in its folder. Throws like
-// LoadScenarioRun (file:line messages).
-RunSetup LoadImportedRun(const std::string& path);
-
-// The run of an ImportResult already in memory (scene contents included).
+// The run of an ImportResult already in memory (RunSetupFromImportedRun).
 RunSetup RunSetupFromImport(const ImportResult& result, const std::string& source);
 
-// A vehicle file: .DYN/.UUV through the NEPTUNE importer, anything else YAML/JSON.
-v1::VehicleSpec LoadVehicleFileOrImport(const std::string& path);
+// Imports `path` for a run; a .MON takes the .UUV files in its folder. Throws like the
+// importers (file:line messages).
+v1::ImportedRun ImportForRun(const std::string& path);
+
+// A NEPTUNE .DYN/.UUV vehicle file, imported (report to stderr).
+v1::VehicleSpec ImportVehicleForRun(const std::string& path);
 
 }  // namespace bathyray

@@ -14,7 +14,7 @@
 #include "dynamics_client/import/y_up_frame.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 namespace {
@@ -194,16 +194,6 @@ v1::Pose NeptuneWorldPose(const std::vector<double>& v) {
   // + 0.0 turns -0 (from down = -y at y = 0) into 0 in the files.
   return MakePoseProto(p_W + Eigen::Vector3d::Zero(),
                        RollPitchYaw{v[3] * kDegToRad, v[4] * kDegToRad, v[5] * kDegToRad});
-}
-
-bool IsNeptuneVehicleFile(const std::string& path) {
-  const std::string ext = LowercaseExtension(path);
-  return ext == ".dyn" || ext == ".uuv";
-}
-
-bool IsNeptunePath(const std::string& path) {
-  return std::filesystem::is_directory(path) || IsNeptuneVehicleFile(path) ||
-         LowercaseExtension(path) == ".mon";
 }
 
 NeptuneUuv ImportNeptuneUuv(const std::string& path, const NeptuneOptions& options,

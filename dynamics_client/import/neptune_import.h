@@ -36,6 +36,7 @@
 #include "dynamics_client/import/import_report.h"
 #include "dynamics_client/import/import_result.h"
 #include "dynamics_client/import/neptune_dyn.h"
+#include "dynamics_client/mission/imported_run.h"
 
 namespace bathyray {
 
@@ -62,10 +63,7 @@ v1::VehicleSpec ImportNeptuneVehicleFile(const std::string& path, const NeptuneO
 // kind, std::runtime_error for malformed files.
 ImportResult ImportNeptune(const std::vector<std::string>& paths, const NeptuneOptions& options);
 
-// True for a path `run` should import as NEPTUNE: a folder, or a .MON/.UUV/.DYN file
-// (extension compared ignoring case).
-bool IsNeptunePath(const std::string& path);
-bool IsNeptuneVehicleFile(const std::string& path);
+// IsNeptunePath and IsNeptuneVehicleFile: dynamics_client/mission/imported_run.h.
 
 // NEPTUNE's 6-vector <x y z roll pitch yaw> as X_WB in NED (see above).
 v1::Pose NeptuneWorldPose(const std::vector<double>& xyz_rpy_deg);

@@ -22,7 +22,7 @@
 #include "dynamics_client/import/y_up_frame.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 #include "dynamics_client/import/import_limits.h"
 
@@ -675,10 +675,6 @@ void AddWorldObject(const XmlFile& x, uint32_t id, ImportResult* result, std::se
 }
 
 }  // namespace
-
-bool IsSubSimFile(const std::string& path) {
-  return LowercaseExtension(path) == ".sub";
-}
 
 ImportResult ImportSubSim(const std::string& sub_path, const SubSimOptions& options) {
   ImportResult result;

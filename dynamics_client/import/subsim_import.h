@@ -34,6 +34,7 @@
 #include <string>
 
 #include "dynamics_client/import/import_result.h"
+#include "dynamics_client/mission/imported_run.h"
 
 namespace bathyray {
 
@@ -49,7 +50,6 @@ struct SubSimOptions {
 // and unreadable referenced files.
 ImportResult ImportSubSim(const std::string& sub_path, const SubSimOptions& options = {});
 
-// True for a .sub file (extension compared ignoring case).
-bool IsSubSimFile(const std::string& path);
+// IsSubSimFile: dynamics_client/mission/imported_run.h.
 
 }  // namespace bathyray

@@ -32,8 +32,7 @@
 #include "dynamics_client/transport/frame_stream.h"
 #include "proto/proto_conversions.h"
 #include "proto/random.h"
-#include "render_server/scene/scene_builder.h"
-#include "render_server/scene/scene_bundle.h"
+#include "proto/scene_upload.h"
 
 namespace bathyray {
 namespace {

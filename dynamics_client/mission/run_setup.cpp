@@ -9,7 +9,7 @@
 #include "dynamics_client/dynamics/vehicle_model.h"
 #include "dynamics_client/environment/environment_model.h"
 #include "dynamics_client/guidance/mission_controller.h"
-#include "dynamics_client/import/import_run.h"
+#include "dynamics_client/mission/imported_run.h"
 #include "dynamics_client/mission/fault_schedule.h"
 #include "dynamics_client/mission/operating_area.h"
 #include "dynamics_client/mission/scene_file.h"

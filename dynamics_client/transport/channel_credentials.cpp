@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "render_server/service/server_security.h"
+#include "proto/security_files.h"
 
 namespace bathyray {
 

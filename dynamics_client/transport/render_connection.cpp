@@ -1,5 +1,4 @@
 #include "dynamics_client/transport/render_connection.h"
-#include "render_server/service/render_worker_pool.h"
 
 #include <arpa/inet.h>
 
@@ -8,8 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "render_server/service/render_server_runner.h"
-#include "render_server/service/server_security.h"
+#include "dynamics_client/transport/embedded_render_service.h"
+#include "proto/security_files.h"
+#include "proto/service_limits.h"
 
 namespace bathyray {
 namespace {
@@ -44,8 +44,7 @@ bool IsIpv4(const std::string& host) {
 
 std::pair<double, int> RenderConnection::EmbeddedWorkerBusy() const {
   if (!embedded_) return {0.0, 0};
-  const RenderWorkerPool& pool = embedded_->service().pool();
-  return {pool.busy_seconds(), pool.threads()};
+  return embedded_->WorkerBusy();
 }
 
 std::string ChannelTargetForServers(const std::string& servers) {
@@ -100,17 +99,18 @@ std::unique_ptr<RenderConnection> RenderConnection::Open(const std::string& serv
   const ServiceLimits limits;
   connection->token_ = security.token_file.empty() ? std::string() : LoadToken(security.token_file);
   if (servers.empty()) {
-    RenderServerOptions options;  // in-process only
-    options.scene_budget_name =
+    connection->embedded_ = std::make_unique<EmbeddedRenderService>(
         "the embedded service's: half its memory, at most 4 GiB; for more, --server a render_server "
-        "with a larger --scene-cache-mb";
-    connection->embedded_ = std::make_unique<RenderServer>(options);
-    connection->channel_ = connection->embedded_->InProcessChannel();
+        "with a larger --scene-cache-mb");
+    connection->channel_ = connection->embedded_->Channel();
     connection->description_ = "embedded render service";
     connection->token_.clear();
   } else {
-    grpc::ChannelArguments args =
-        RenderChannelArguments(static_cast<int>(CameraMessageBytes(limits.max_camera_pixels)));
+    // The largest reply is a camera frame (service_limits.h).
+    grpc::ChannelArguments args;
+    const int max_message_bytes = static_cast<int>(CameraMessageBytes(limits.max_camera_pixels));
+    args.SetMaxReceiveMessageSize(max_message_bytes);
+    args.SetMaxSendMessageSize(max_message_bytes);
     args.SetServiceConfigJSON(RenderServiceConfigJson());
     // A server that vanishes without closing its connections is noticed within ~15 s.
     args.SetInt(GRPC_ARG_KEEPALIVE_TIME_MS, 10000);

@@ -20,7 +20,7 @@
 
 namespace bathyray {
 
-class RenderServer;
+class EmbeddedRenderService;
 
 class RenderConnection {
  public:
@@ -48,7 +48,7 @@ class RenderConnection {
 
  private:
   RenderConnection() = default;
-  std::unique_ptr<RenderServer> embedded_;
+  std::unique_ptr<EmbeddedRenderService> embedded_;
   std::shared_ptr<grpc::Channel> channel_;
   std::unique_ptr<v1::RenderService::Stub> stub_;
   std::string description_;

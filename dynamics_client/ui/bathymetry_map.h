@@ -1,10 +1,6 @@
 // The console map's bathymetry: the run's seabed (and objects) rasterised from above onto
-// a regular north/east grid, then drawn as a hill-shaded depth image.
-//
-// Grid: the seabed meshes' (object id 0) north/east bounds, cells square, the longer side
-// max_cells_per_side cells. Each cell's depth is the shallowest NED z of any triangle of
-// any mesh covering the cell centre (exact linear interpolation on the triangle, so a flat
-// seabed at depth d reads d everywhere); NaN where no triangle covers it.
+// a regular north/east grid by the render service (DescribeSeabedMap, which says how),
+// then drawn here as a hill-shaded depth image.
 // Image: row 0 is the northern edge, column 0 the western one. Colour: shallow (depth_min)
 // light to deep (depth_max) dark blue, times a Lambertian hill shade lit from the
 // north-west at 45 degrees; cells without seabed are transparent.
@@ -14,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "render_server/scene/scene.h"
+#include "bathyray/v1/render_service.pb.h"
 
 namespace bathyray {
 
@@ -30,8 +26,9 @@ struct BathymetryMap {
   double DepthAt(double north_m, double east_m) const;
 };
 
-// Throws std::invalid_argument when max_cells_per_side < 2 or the scene has no seabed.
-BathymetryMap RasteriseSeabed(const std::vector<SceneMesh>& meshes, int max_cells_per_side);
+// The service's map. Throws std::invalid_argument when rows * cols is not the number of
+// depths or the grid is empty.
+BathymetryMap BathymetryMapFromProto(const v1::SeabedMap& map);
 
 // RGBA PNG bytes of the map (north up).
 std::vector<uint8_t> BathymetryPng(const BathymetryMap& map);

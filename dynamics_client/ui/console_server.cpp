@@ -14,8 +14,8 @@
 #include "bathyray/v1/console.pb.h"
 #include "dynamics_client/control/listen_address.h"
 #include "dynamics_client/ui/json_schema.h"
-#include "render_server/service/http_endpoint.h"
-#include "render_server/service/server_security.h"
+#include "proto/http/http_endpoint.h"
+#include "proto/security_files.h"
 
 namespace bathyray {
 namespace {

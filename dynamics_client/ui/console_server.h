@@ -16,7 +16,7 @@
 // under the same lock, so it misses and repeats nothing. Writes to one connection are
 // serialised with mg_lock_connection.
 //
-// Security (render_server/service/http_endpoint.h): loopback unless a HOST is given;
+// Security (proto/http/http_endpoint.h): loopback unless a HOST is given;
 // with a token every request, the page's own files included, needs it as
 // "Authorization: Bearer TOKEN", a `token` query parameter (open /?token=TOKEN) or the
 // cookie the page gets when it is opened that way; the page passes the token of its

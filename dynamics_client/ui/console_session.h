@@ -1,15 +1,22 @@
 // A run's browser console (`dynamics_client run --ui-port`): the bathymetry map of the
-// run's scene, the ConsoleModel hooked onto the run and the ConsoleServer serving it.
+// run's scene (from the render service), the ConsoleModel hooked onto the run and the ConsoleServer serving it.
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "dynamics_client/mission/run_setup.h"
+#include "dynamics_client/transport/render_connection.h"
 #include "dynamics_client/ui/console_model.h"
 #include "dynamics_client/ui/console_server.h"
 
 namespace bathyray {
+
+// The scene's map from the render service (DescribeSeabedMap, uploading the scene
+// first). Throws std::invalid_argument for max_cells_per_side < 2 or a scene the service
+// refuses, std::runtime_error when it cannot be reached.
+BathymetryMap FetchBathymetryMap(RenderConnection& connection, const v1::SceneDescription& scene,
+                                 int max_cells_per_side);
 
 // The bundled page of this build (CMake: BATHYRAY_CONSOLE_WWW_DIR).
 std::string DefaultConsoleWwwDir();
@@ -26,9 +33,10 @@ struct ConsoleSessionOptions {
 
 class ConsoleSession {
  public:
-  // Builds the scene's meshes once more (for the map) and starts serving. Throws what
-  // RasteriseSeabed, ConsoleModel and ConsoleServer throw.
-  ConsoleSession(const RunSetup& setup, const ConsoleSessionOptions& options);
+  // Asks the render service for the scene's seabed map (FetchBathymetryMap) and starts
+  // serving. Throws what FetchBathymetryMap, ConsoleModel and ConsoleServer throw.
+  ConsoleSession(const RunSetup& setup, RenderConnection& connection,
+                 const ConsoleSessionOptions& options);
 
   ConsoleModel& model() { return *model_; }
   ConsoleServer& server() { return *server_; }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 namespace {

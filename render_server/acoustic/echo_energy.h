@@ -12,7 +12,7 @@
 #include <span>
 #include <vector>
 
-#include "render_server/acoustic/seabed_material.h"
+#include "proto/seabed_material.h"
 #include "render_server/acoustic/sonar_equation.h"
 #include "render_server/acoustic/sonar_signal.h"
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 

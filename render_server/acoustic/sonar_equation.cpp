@@ -4,7 +4,7 @@
 #include <string>
 #include <utility>
 
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 

@@ -17,7 +17,7 @@
 #include "bathyray/v1/sonar.pb.h"
 #include "proto/random.h"
 #include "render_server/acoustic/beam_pattern.h"
-#include "render_server/acoustic/seabed_material.h"
+#include "proto/seabed_material.h"
 #include "render_server/acoustic/seawater.h"
 #include "render_server/acoustic/sonar_equation.h"
 #include "render_server/acoustic/sound_speed_profile.h"

@@ -1,7 +1,7 @@
 #include "render_server/camera/camera_params.h"
 
 #include "proto/proto_conversions.h"
-#include "render_server/acoustic/seabed_material.h"
+#include "proto/seabed_material.h"
 
 namespace bathyray {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "render_server/scene/scene_error.h"
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 namespace {

@@ -7,7 +7,7 @@
 #include "render_server/scene/esri_ascii_grid.h"
 #include "render_server/scene/scene_builder.h"
 #include "render_server/scene/scene_error.h"
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 namespace {

@@ -24,17 +24,18 @@
 #include <string_view>
 #include <vector>
 
+#include "proto/scene_upload.h"
 #include "render_server/scene/elevation_grid.h"
 #include "render_server/scene/scene.h"
 #include "render_server/scene/triangle_mesh.h"
+
 
 namespace bathyray {
 
 // Class of a point outside the map or in a NODATA cell.
 inline constexpr int kNoMaterialClass = -1;
 
-// Largest MaterialMap.materials list accepted (the class codes are stored as int16).
-inline constexpr int kMaxMaterialClasses = 256;
+// kMaxMaterialClasses: proto/scene_upload.h.
 
 struct MaterialMap {
   int rows = 0;

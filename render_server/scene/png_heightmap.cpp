@@ -13,7 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "render_server/scene/scene_error.h"
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 namespace {

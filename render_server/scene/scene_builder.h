@@ -12,6 +12,7 @@
 #include <string>
 
 #include "bathyray/v1/scene.pb.h"
+#include "proto/scene_upload.h"
 #include "render_server/scene/scene.h"
 
 namespace bathyray {
@@ -31,17 +32,6 @@ class SceneFileMissing : public std::runtime_error {
 // (SceneInputError otherwise). An empty terrains_dir means the server serves no files:
 // every file must come with its content.
 void ResolveSceneFiles(const std::filesystem::path& terrains_dir, v1::SceneDescription* scene);
-
-// "" or a message naming the field: terrain given, object ids >= 1 and unique, poses
-// finite with unit quaternions, scale >= 0, every file with content; a material map
-// (when set) is a .asc file without sidecar and its materials are 1 to 256 names of
-// mud, sand, gravel, rock. The map's cells are checked by BuildScene, which parses it.
-std::string ValidateSceneDescription(const v1::SceneDescription& scene);
-
-// SHA-256 over the canonical content (file extensions and bytes, placement numbers,
-// object ids, poses, scales, materials; not the scene name). Needs resolved files.
-// A material map adds its file and material names; scenes without one keep their ids.
-std::string ComputeSceneId(const v1::SceneDescription& scene);
 
 // Parses and builds. `scene` must be resolved and valid. Throws SceneInputError naming
 // the mesh file when an object's scale and pose put a vertex beyond the float range.

@@ -3,23 +3,10 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 namespace {
-
-std::string CheckFile(const v1::SceneFile& file, const std::string& field, bool wants_sidecar) {
-  if (file.name().empty()) return field + ".name must be set";
-  if (file.content().empty()) {
-    return field + " '" + file.name() +
-           "' has no content (a bundle carries file bytes, not server-side names)";
-  }
-  if (wants_sidecar && file.sidecar_content().empty()) {
-    return field + ".sidecar_content of '" + file.name() +
-           "' is empty (a .png heightmap needs its sidecar YAML inline in a bundle)";
-  }
-  return {};
-}
 
 }  // namespace
 
@@ -29,49 +16,6 @@ SceneHashMismatch::SceneHashMismatch(const std::string& field, std::string expec
                       "' does not match the scene's content, which hashes to '" + actual_id + "'"),
       expected_id_(std::move(expected_id)),
       actual_id_(std::move(actual_id)) {}
-
-bool IsSceneId(const std::string& id) {
-  return id.size() == 64 && std::all_of(id.begin(), id.end(), [](char c) {
-           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
-         });
-}
-
-std::string FindFileWithoutContent(const v1::SceneDescription& scene) {
-  const v1::SceneFile& terrain = scene.terrain().file();
-  std::string error =
-      CheckFile(terrain, "scene.terrain.file", LowercaseExtension(terrain.name()) == ".png");
-  if (error.empty() && scene.terrain().has_material_map()) {
-    error = CheckFile(scene.terrain().material_map().file(), "scene.terrain.material_map.file", false);
-  }
-  for (int i = 0; error.empty() && i < scene.objects_size(); ++i) {
-    error =
-        CheckFile(scene.objects(i).mesh(), "scene.objects[" + std::to_string(i) + "].mesh", false);
-  }
-  return error;
-}
-
-std::vector<v1::SceneUploadChunk> ChunkSceneBundle(const v1::SceneDescription& scene,
-                                                   const std::string& scene_id,
-                                                   size_t chunk_bytes) {
-  if (chunk_bytes == 0) throw std::invalid_argument("ChunkSceneBundle: chunk_bytes must be >= 1");
-  if (!IsSceneId(scene_id)) {
-    throw std::invalid_argument("scene_id '" + scene_id + "' is not 64 lower-case hex characters");
-  }
-  if (std::string error = FindFileWithoutContent(scene); !error.empty()) {
-    throw std::invalid_argument(error);
-  }
-  const std::string bytes = scene.SerializeAsString();
-  std::vector<v1::SceneUploadChunk> chunks;
-  chunks.reserve((bytes.size() + chunk_bytes - 1) / chunk_bytes);
-  for (size_t offset = 0; offset < bytes.size(); offset += chunk_bytes) {
-    v1::SceneUploadChunk& chunk = chunks.emplace_back();
-    chunk.set_scene_id(scene_id);
-    chunk.set_total_bytes(bytes.size());
-    chunk.set_offset(offset);
-    chunk.set_data(bytes.substr(offset, chunk_bytes));
-  }
-  return chunks;
-}
 
 SceneBundleAssembler::SceneBundleAssembler(uint64_t max_bundle_bytes,
                                            std::function<void(uint64_t total_bytes)> admit)

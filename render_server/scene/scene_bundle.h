@@ -21,6 +21,7 @@
 
 #include "bathyray/v1/render_service.pb.h"
 #include "bathyray/v1/scene.pb.h"
+#include "proto/scene_upload.h"
 #include "render_server/scene/scene_builder.h"
 
 namespace bathyray {
@@ -43,22 +44,6 @@ class SceneBundleTooLarge : public SceneInputError {
  public:
   using SceneInputError::SceneInputError;
 };
-
-// True when id is 64 lower-case hex characters (a SHA-256 scene id).
-bool IsSceneId(const std::string& id);
-
-// "" or a message naming the first SceneFile of the scene without content (or a .png
-// heightmap without sidecar_content, or a file without a name): bundles carry bytes only.
-std::string FindFileWithoutContent(const v1::SceneDescription& scene);
-
-// Client side: the serialized description (files inline) cut into chunks of chunk_bytes
-// (the last one shorter), offsets ascending from 0, every chunk carrying scene_id and
-// total_bytes. Throws std::invalid_argument when a SceneFile has no content, scene_id is
-// not a scene id, or chunk_bytes is 0. scene_id is not recomputed here (the caller has
-// it from ComputeSceneId); a wrong one is refused by the server.
-std::vector<v1::SceneUploadChunk> ChunkSceneBundle(const v1::SceneDescription& scene,
-                                                   const std::string& scene_id,
-                                                   size_t chunk_bytes = 1u << 20);
 
 // Server side: assembles one bundle's chunks, arriving in order, into a description.
 // Memory: at most max_bundle_bytes are reserved, once, after the limit is checked; the

@@ -11,7 +11,7 @@
 #include "render_server/scene/object_mesh.h"
 #include "render_server/scene/png_heightmap.h"
 #include "render_server/scene/scene.h"
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 namespace {

@@ -5,7 +5,7 @@
 #include "render_server/scene/esri_ascii_grid.h"
 #include "render_server/scene/png_heightmap.h"
 #include "render_server/scene/scene_error.h"
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 #include "render_server/scene/xyz_soundings.h"
 
 namespace bathyray {

@@ -17,7 +17,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include "render_server/scene/scene_error.h"
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 namespace {

@@ -16,6 +16,7 @@
 #include "render_server/scene/scene_builder.h"
 #include "render_server/scene/scene_bundle.h"
 #include "render_server/scene/scene_error.h"
+#include "render_server/scene/seabed_map.h"
 #include "render_server/service/request_validation.h"
 #include "render_server/service/server_metrics.h"
 #include "render_server/service/server_security.h"
@@ -475,6 +476,43 @@ grpc::Status RenderServiceImpl::ListScenes(grpc::ServerContext* context,
     });
   }
   Record("list_scenes", status, start, 0);
+  return status;
+}
+
+grpc::Status RenderServiceImpl::DescribeSeabedMap(grpc::ServerContext* context,
+                                                  const v1::SeabedMapRequest* request,
+                                                  v1::SeabedMap* response) {
+  const Clock::time_point start = Clock::now();
+  grpc::Status status = Authorize(*context);
+  if (status.ok()) {
+    status = Guard("DescribeSeabedMap", [&] {
+      constexpr uint32_t kMaxCellsPerSide = 4096;
+      const uint32_t cells = request->max_cells_per_side();
+      if (cells < 2 || cells > kMaxCellsPerSide) {
+        return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                            "max_cells_per_side must be 2 to 4096, got " + std::to_string(cells));
+      }
+      const auto scene = scenes_.Find(request->scene_id());
+      if (!scene) {
+        return grpc::Status(grpc::StatusCode::NOT_FOUND, "scene_id '" + request->scene_id() +
+                                                             "' is not loaded on this server");
+      }
+      // The grid, its reply and the serialized copy: 3 floats per cell at most.
+      std::shared_ptr<RequestMemoryBudget::Reservation> held;
+      const uint64_t bytes = 3ull * 4ull * cells * cells;
+      grpc::Status admitted = request_memory_->TryReserve(
+          bytes, "seabed map of " + std::to_string(cells) + " x " + std::to_string(cells) + " cells",
+          &held);
+      if (!admitted.ok()) return admitted;
+      try {
+        *response = SeabedMapProto(RasteriseSeabed(scene->meshes(), static_cast<int>(cells)));
+      } catch (const std::invalid_argument& e) {
+        return grpc::Status(grpc::StatusCode::FAILED_PRECONDITION, e.what());
+      }
+      return grpc::Status::OK;
+    });
+  }
+  Record("describe_seabed_map", status, start, 0);
   return status;
 }
 

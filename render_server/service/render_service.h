@@ -39,7 +39,7 @@
 #include "render_server/scene/scene_store.h"
 #include "render_server/service/render_worker_pool.h"
 #include "render_server/service/request_memory.h"
-#include "render_server/service/service_limits.h"
+#include "proto/service_limits.h"
 
 namespace bathyray {
 
@@ -97,6 +97,9 @@ class RenderServiceImpl final : public v1::RenderService::Service {
                              v1::SceneInfo* response) override;
   grpc::Status ListScenes(grpc::ServerContext* context, const v1::ListScenesRequest* request,
                           v1::ListScenesResponse* response) override;
+  grpc::Status DescribeSeabedMap(grpc::ServerContext* context,
+                                 const v1::SeabedMapRequest* request,
+                                 v1::SeabedMap* response) override;
   grpc::Status RenderEchoSounder(grpc::ServerContext* context,
                                  const v1::EchoSounderRequest* request,
                                  v1::EchoSounderResult* response) override;

@@ -11,7 +11,7 @@
 #include "bathyray/v1/echo_sounder.pb.h"
 #include "bathyray/v1/multibeam.pb.h"
 #include "bathyray/v1/side_scan.pb.h"
-#include "render_server/service/service_limits.h"
+#include "proto/service_limits.h"
 
 namespace bathyray {
 

@@ -34,7 +34,7 @@
 
 #include <grpcpp/support/status.h>
 
-#include "render_server/service/http_endpoint.h"
+#include "proto/http/http_endpoint.h"
 
 namespace bathyray {
 

@@ -25,7 +25,7 @@
 #include "render_server/camera/camera_params.h"
 #include "render_server/scene/scene_builder.h"
 #include "render_server/service/request_validation.h"
-#include "render_server/service/service_limits.h"
+#include "proto/service_limits.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace {

@@ -1,4 +1,5 @@
 #include "dynamics_client/actuators/affine_thruster.h"
+#include "dynamics_client/dynamics/thruster_allocation.h"
 
 #include <array>
 #include <limits>

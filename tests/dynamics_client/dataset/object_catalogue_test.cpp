@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render_server/acoustic/seabed_material.h"
+#include "proto/seabed_material.h"
 #include "render_server/scene/object_mesh.h"
 #include "render_server/scene/triangle_mesh.h"
 #include "tests/render_server/scene/mesh_checks.h"

@@ -1,5 +1,5 @@
 #include "dynamics_client/dynamics/vehicle_model.h"
-#include "dynamics_client/dynamics/vehicle_state.h"
+#include "proto/vehicle_state.h"
 
 #include <cmath>
 #include <functional>

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "dynamics_client/actuators/affine_thruster.h"
+#include "dynamics_client/dynamics/thruster_allocation.h"
 #include "dynamics_client/dynamics/rk4_integrator.h"
 #include "proto/message_file.h"
 

@@ -1,5 +1,5 @@
 // `dynamics_client import neptune|subsim` and `run` on the originals, through the CLI.
-#include "dynamics_client/cmd/import_command.h"
+#include "dynamics_client/import/import_command.h"
 
 #include <filesystem>
 #include <string>

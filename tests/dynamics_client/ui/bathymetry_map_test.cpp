@@ -1,6 +1,7 @@
-// The console map's bathymetry raster (dynamics_client/ui/bathymetry_map.h): a flat
-// seabed at depth d reads d in every cell; a plane reads its exact value at every cell
-// centre; the shallowest surface wins over objects; uncovered cells are NaN.
+// The console map's bathymetry: the service's raster (render_server/scene/seabed_map.h)
+// as the client receives it (dynamics_client/ui/bathymetry_map.h): a flat seabed at
+// depth d reads d in every cell; a plane reads its exact value at every cell centre; the
+// shallowest surface wins over objects; uncovered cells are NaN.
 #include "dynamics_client/ui/bathymetry_map.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,8 @@
 #include <cmath>
 
 #include <opencv2/imgcodecs.hpp>
+
+#include "render_server/scene/seabed_map.h"
 
 namespace bathyray {
 namespace {
@@ -25,9 +28,14 @@ SceneMesh Quad(uint32_t id, double n0, double n1, double e0, double e1,
   return mesh;
 }
 
+// The map through the service's message, as the console gets it.
+BathymetryMap Raster(const std::vector<SceneMesh>& meshes, int max_cells_per_side) {
+  return BathymetryMapFromProto(SeabedMapProto(RasteriseSeabed(meshes, max_cells_per_side)));
+}
+
 TEST(BathymetryMapTest, FlatSeabedReadsItsDepthEverywhere) {
   const BathymetryMap map =
-      RasteriseSeabed({Quad(0, -50, 50, 0, 200, [](double, double) { return 25.0; })}, 100);
+      Raster({Quad(0, -50, 50, 0, 200, [](double, double) { return 25.0; })}, 100);
   EXPECT_EQ(map.cols, 100);
   EXPECT_EQ(map.rows, 50);
   EXPECT_DOUBLE_EQ(map.cell_m, 2.0);
@@ -42,7 +50,7 @@ TEST(BathymetryMapTest, FlatSeabedReadsItsDepthEverywhere) {
 
 TEST(BathymetryMapTest, PlaneIsExactAtCellCentres) {
   const auto plane = [](double n, double e) { return 30.0 + 0.1 * n - 0.05 * e; };
-  const BathymetryMap map = RasteriseSeabed({Quad(0, 0, 100, 0, 100, plane)}, 64);
+  const BathymetryMap map = Raster({Quad(0, 0, 100, 0, 100, plane)}, 64);
   for (int i = 0; i < map.rows; ++i) {
     for (int j = 0; j < map.cols; ++j) {
       const double n = map.north_min_m + (i + 0.5) * map.cell_m;
@@ -56,7 +64,7 @@ TEST(BathymetryMapTest, PlaneIsExactAtCellCentres) {
 
 TEST(BathymetryMapTest, ShallowestSurfaceWinsAndGapsAreNan) {
   // Seabed covers only the southern half; a box top at 18 m sits on it.
-  const BathymetryMap map = RasteriseSeabed(
+  const BathymetryMap map = Raster(
       {Quad(0, 0, 50, 0, 100, [](double, double) { return 20.0; }),
        Quad(1, 10, 20, 10, 20, [](double, double) { return 18.0; })},
       50);
@@ -64,7 +72,7 @@ TEST(BathymetryMapTest, ShallowestSurfaceWinsAndGapsAreNan) {
   EXPECT_EQ(map.rows, 25);
   EXPECT_FLOAT_EQ(static_cast<float>(map.DepthAt(15.0, 15.0)), 18.0f);
   EXPECT_FLOAT_EQ(static_cast<float>(map.DepthAt(30.0, 15.0)), 20.0f);
-  const BathymetryMap holed = RasteriseSeabed(
+  const BathymetryMap holed = Raster(
       {Quad(0, 0, 50, 0, 40, [](double, double) { return 20.0; }),
        Quad(0, 0, 50, 60, 100, [](double, double) { return 22.0; })},
       50);
@@ -82,11 +90,16 @@ TEST(BathymetryMapTest, ShallowestSurfaceWinsAndGapsAreNan) {
 }
 
 TEST(BathymetryMapTest, BadInputThrows) {
-  EXPECT_THROW(RasteriseSeabed({}, 64), std::invalid_argument);
-  EXPECT_THROW(RasteriseSeabed({Quad(1, 0, 1, 0, 1, [](double, double) { return 1.0; })}, 64),
+  EXPECT_THROW(Raster({}, 64), std::invalid_argument);
+  EXPECT_THROW(Raster({Quad(1, 0, 1, 0, 1, [](double, double) { return 1.0; })}, 64),
                std::invalid_argument);  // objects only
-  EXPECT_THROW(RasteriseSeabed({Quad(0, 0, 1, 0, 1, [](double, double) { return 1.0; })}, 1),
+  EXPECT_THROW(Raster({Quad(0, 0, 1, 0, 1, [](double, double) { return 1.0; })}, 1),
                std::invalid_argument);
+  v1::SeabedMap short_map;
+  short_map.set_rows(2);
+  short_map.set_cols(2);
+  short_map.add_depth_m(1.0f);
+  EXPECT_THROW(BathymetryMapFromProto(short_map), std::invalid_argument);  // 4 cells, 1 depth
 }
 
 }  // namespace

@@ -20,7 +20,7 @@
 #include <thread>
 
 #include "dynamics_client/dynamics/vehicle_model.h"
-#include "render_server/service/http_endpoint.h"
+#include "proto/http/http_endpoint.h"
 #include "tests/render_server/service/http_test_support.h"
 #include "tests/render_server/service/tls_test_support.h"
 

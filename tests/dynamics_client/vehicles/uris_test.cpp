@@ -8,6 +8,7 @@
 
 #include "bathyray/v1/vehicle.pb.h"
 #include "dynamics_client/actuators/affine_thruster.h"
+#include "dynamics_client/dynamics/thruster_allocation.h"
 #include "dynamics_client/dynamics/rk4_integrator.h"
 #include "dynamics_client/dynamics/vehicle_model.h"
 #include "proto/frames.h"

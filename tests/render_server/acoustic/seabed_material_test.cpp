@@ -1,4 +1,4 @@
-#include "render_server/acoustic/seabed_material.h"
+#include "proto/seabed_material.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-// Input checks of the dynamics client's models: throw std::invalid_argument whose
-// message is the parts streamed together (field path, what is wrong, the value), with
-// 10 significant digits.
+// Input checks shared by every target: ThrowInvalidArgument throws std::invalid_argument
+// whose message is the parts streamed together (file or field path, what is wrong, the
+// value), numbers with 10 significant digits.
 #pragma once
 
 #include <sstream>

@@ -7,8 +7,11 @@
 // A controller maps a desired wrench to thrusts with a (pseudo-)inverse of B, then each
 // thrust to a command with ThrusterCommandForThrust (thruster.h).
 //
-// Thread safe; allocates the returned matrix (call it once, not per step).
+// Thread safe; ThrusterAllocationMatrix allocates the returned matrix (call it once,
+// not per step).
 #pragma once
+
+#include <span>
 
 #include <Eigen/Core>
 
@@ -17,5 +20,10 @@
 namespace bathyray {
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> ThrusterAllocationMatrix(const VehicleModel& model);
+
+// The sum over model.thrusters, each taken as affine (affine_thruster.h); rpm[i]
+// commands model.thrusters[i]. Throws std::invalid_argument if rpm.size() !=
+// model.thrusters.size() or an rpm is not finite.
+Vector6d TotalThrusterWrench(const VehicleModel& model, std::span<const double> rpm);
 
 }  // namespace bathyray

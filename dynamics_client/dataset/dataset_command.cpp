@@ -1,4 +1,4 @@
-#include "dynamics_client/cmd/dataset_command.h"
+#include "dynamics_client/dataset/dataset_command.h"
 
 #include <atomic>
 #include <csignal>
@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "dynamics_client/cmd/stop_signal.h"
+#include "dynamics_client/mission/stop_signal.h"
 #include "dynamics_client/dataset/dataset_runner.h"
 
 namespace bathyray {

@@ -1,10 +1,10 @@
-#include "render_server/acoustic/seabed_material.h"
+#include "proto/seabed_material.h"
 
 #include <array>
 #include <string>
 #include <utility>
 
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 namespace bathyray {
 namespace {

@@ -1,4 +1,4 @@
-#include "dynamics_client/cmd/stop_signal.h"
+#include "dynamics_client/mission/stop_signal.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "render_server/service/http_endpoint.h"
+#include "proto/http/http_endpoint.h"
 
 #include <civetweb.h>
 #include <dlfcn.h>
@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "render_server/service/server_security.h"
+#include "proto/security_files.h"
 
 namespace bathyray {
 namespace {

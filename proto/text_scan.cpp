@@ -1,4 +1,4 @@
-#include "render_server/scene/text_scan.h"
+#include "proto/text_scan.h"
 
 #include <algorithm>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "dynamics_client/cmd/import_command.h"
+#include "dynamics_client/import/import_command.h"
 
 #include <cstdio>
 #include <stdexcept>

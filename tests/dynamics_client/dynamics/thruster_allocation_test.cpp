@@ -1,6 +1,6 @@
 // The allocation matrix: column i is [d_i; r_i x d_i], and B T equals the summed
 // wrench of affine thrusters without reaction torque.
-#include "dynamics_client/actuators/thruster_allocation.h"
+#include "dynamics_client/dynamics/thruster_allocation.h"
 
 #include <gtest/gtest.h>
 

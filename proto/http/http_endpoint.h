@@ -77,7 +77,7 @@ class HttpEndpoint {
  public:
   // Starts civetweb; register handlers on context() next. Throws std::invalid_argument
   // for a bad address and std::runtime_error naming the flag and value when the address
-  // cannot be bound, a TLS file is unusable (server_security.h's checks), a client CA
+  // cannot be bound, a TLS file is unusable (security_files.h checks), a client CA
   // comes without TLS, or TLS is asked for and civetweb cannot do it.
   explicit HttpEndpoint(const HttpEndpointOptions& options);
   ~HttpEndpoint();
