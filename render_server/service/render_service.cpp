@@ -8,15 +8,11 @@
 #include <thread>
 
 #include "proto/proto_conversions.h"
-#include "render_server/acoustic/echo_sounder.h"
-#include "render_server/acoustic/multibeam.h"
 #include "render_server/acoustic/render_stop.h"
-#include "render_server/acoustic/side_scan.h"
-#include "render_server/camera/camera_frame.h"
 #include "render_server/scene/scene_builder.h"
 #include "render_server/scene/scene_bundle.h"
 #include "render_server/scene/scene_error.h"
-#include "render_server/service/request_validation.h"
+#include "render_server/service/sensor_traits.h"
 #include "render_server/service/server_metrics.h"
 #include "render_server/service/server_security.h"
 
@@ -24,13 +20,6 @@ namespace bathyray {
 namespace {
 
 constexpr auto kPollInterval = std::chrono::milliseconds(50);
-
-std::string Prefixed(std::string_view field, const std::string& rest) {
-  std::string out(field);
-  if (!out.empty()) out += ".";
-  out += rest;
-  return out;
-}
 
 // The call's deadline on the steady clock (max when it has none).
 RenderStopCondition::Clock::time_point SteadyDeadline(const grpc::ServerContext& context) {
@@ -49,24 +38,22 @@ grpc::Status StoppedStatus(const RenderStopped& stopped) {
                       std::string("render stopped between ray batches: ") + stopped.what());
 }
 
-const char* SensorName(const v1::RenderRequest& request) {
-  switch (request.sensor_case()) {
-    case v1::RenderRequest::kEchoSounder: return "echo_sounder";
-    case v1::RenderRequest::kSideScan: return "side_scan";
-    case v1::RenderRequest::kMultibeam: return "multibeam";
-    case v1::RenderRequest::kCamera: return "camera";
-    case v1::RenderRequest::SENSOR_NOT_SET: break;
-  }
-  return "none";
-}
+// A stream frame's metrics label ("none" when it names no sensor) and the rays it traced
+// (0 unless it was rendered).
+struct FrameMetrics {
+  std::string_view sensor = "none";
+  uint64_t rays = 0;
+};
 
-uint64_t RaysTraced(const v1::RenderResult& result) {
-  switch (result.sensor_case()) {
-    case v1::RenderResult::kEchoSounder: return result.echo_sounder().rays_traced();
-    case v1::RenderResult::kSideScan: return result.side_scan().rays_traced();
-    case v1::RenderResult::kMultibeam: return result.multibeam().rays_traced();
-    default: return 0;
-  }
+FrameMetrics MetricsOf(const v1::RenderRequest& request, const v1::RenderResult& result,
+                       const grpc::Status& status) {
+  FrameMetrics metrics;
+  VisitSensor(request.sensor_case(), [&](auto kind) {
+    using Sensor = decltype(kind);
+    metrics.sensor = Sensor::kName;
+    if (status.ok()) metrics.rays = Sensor::RaysTraced(Sensor::Of(result));
+  });
+  return metrics;
 }
 
 // Maps the scene store's and the bundle assembler's errors to statuses.
@@ -417,30 +404,18 @@ SceneStore::Reservation RenderServiceImpl::ReserveUpload(uint64_t total_bytes) {
 grpc::Status RenderServiceImpl::AdmitRequestMemory(
     uint64_t bytes, std::string_view field, bool prepaid,
     std::shared_ptr<RequestMemoryBudget::Reservation>* held) {
-  const std::string what = Prefixed(field, "spec");
+  const std::string what = FieldPath(field, "spec");
   if (prepaid) return request_memory_->CheckFits(bytes, what);
   return request_memory_->TryReserve(bytes, what, held);
 }
 
 uint64_t RenderServiceImpl::StreamFrameBytes(const v1::RenderRequest& request) const {
   bool valid = false;
-  switch (request.sensor_case()) {
-    case v1::RenderRequest::kEchoSounder:
-      valid = ValidateEchoSounderRequest(request.echo_sounder(), limits_, "").ok();
-      break;
-    case v1::RenderRequest::kSideScan:
-      valid = ValidateSideScanRequest(request.side_scan(), limits_, "").ok();
-      break;
-    case v1::RenderRequest::kMultibeam:
-      valid = ValidateMultibeamRequest(request.multibeam(), limits_, "").ok();
-      break;
-    case v1::RenderRequest::kCamera:
-      valid = ValidateCameraRequest(request.camera(), limits_, "").ok();
-      break;
-    case v1::RenderRequest::SENSOR_NOT_SET:
-      break;
-  }
-  return RequestMemoryBytes(valid ? request : v1::RenderRequest());
+  VisitSensor(request.sensor_case(), [&](auto kind) {
+    using Sensor = decltype(kind);
+    valid = Sensor::Validate(Sensor::Of(request), limits_, "").ok();
+  });
+  return valid ? RequestMemoryBytes(request) : RequestMemoryBytes(v1::RenderRequest());
 }
 
 grpc::Status RenderServiceImpl::DescribeScene(grpc::ServerContext* context,
@@ -485,165 +460,84 @@ grpc::Status RenderServiceImpl::FindScene(const v1::FrameContext& context, std::
   if (*scene) return grpc::Status::OK;
   if (missing_scene_id != nullptr) *missing_scene_id = context.scene_id();
   return grpc::Status(grpc::StatusCode::NOT_FOUND,
-                      Prefixed(field, "context.scene_id '" + context.scene_id() +
-                                          "' is not loaded on this server"));
+                      FieldPath(field, "context.scene_id '" + context.scene_id() +
+                                           "' is not loaded on this server"));
 }
 
-grpc::Status RenderServiceImpl::DoEchoSounder(const v1::EchoSounderRequest& request,
-                                              std::string_view field, bool prepaid,
-                                              v1::EchoSounderResult* response,
-                                              std::string* missing_scene_id) {
-  grpc::Status status = ValidateEchoSounderRequest(request, limits_, field);
-  if (!status.ok()) return status;
-  std::shared_ptr<RequestMemoryBudget::Reservation> memory;
-  status = AdmitRequestMemory(RequestMemoryBytes(request), field, prepaid, &memory);
-  if (!status.ok()) return status;
-  std::shared_ptr<const Scene> scene;
-  if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
-    return status;
-  }
-  thread_local EchoSounderScratch scratch;
-  bathyray::RenderEchoSounder(*scene, ToEigen(request.context().vehicle_pose_ned()),
-                              MakeEchoSounderParams(request.spec()), request.context().seed(),
-                              request.context().t_s(), &scratch, response);
-  return grpc::Status::OK;
-}
-
-grpc::Status RenderServiceImpl::DoSideScan(const v1::SideScanRequest& request,
-                                           std::string_view field, bool prepaid, v1::SideScanResult* response,
-                                           std::string* missing_scene_id) {
-  grpc::Status status = ValidateSideScanRequest(request, limits_, field);
-  if (!status.ok()) return status;
-  std::shared_ptr<RequestMemoryBudget::Reservation> memory;
-  status = AdmitRequestMemory(RequestMemoryBytes(request), field, prepaid, &memory);
-  if (!status.ok()) return status;
-  std::shared_ptr<const Scene> scene;
-  if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
-    return status;
-  }
-  thread_local SideScanScratch scratch;
-  bathyray::RenderSideScan(*scene, ToEigen(request.context().vehicle_pose_ned()),
-                           MakeSideScanParams(request.spec()), request.context().seed(),
-                           request.context().t_s(), &scratch, response);
-  return grpc::Status::OK;
-}
-
-grpc::Status RenderServiceImpl::DoMultibeam(const v1::MultibeamRequest& request,
-                                            std::string_view field, bool prepaid, v1::MultibeamResult* response,
-                                            std::string* missing_scene_id) {
-  grpc::Status status = ValidateMultibeamRequest(request, limits_, field);
-  if (!status.ok()) return status;
-  std::shared_ptr<RequestMemoryBudget::Reservation> memory;
-  status = AdmitRequestMemory(RequestMemoryBytes(request), field, prepaid, &memory);
-  if (!status.ok()) return status;
-  std::shared_ptr<const Scene> scene;
-  if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
-    return status;
-  }
-  thread_local MultibeamScratch scratch;
-  bathyray::RenderMultibeam(*scene, ToEigen(request.context().vehicle_pose_ned()),
-                            MakeMultibeamParams(request.spec()), request.context().seed(),
-                            request.context().t_s(), &scratch, response);
-  return grpc::Status::OK;
-}
-
-grpc::Status RenderServiceImpl::DoCamera(const v1::CameraRequest& request, std::string_view field, bool prepaid,
-                                         v1::CameraResult* response,
+template <typename Sensor>
+grpc::Status RenderServiceImpl::DoSensor(const typename Sensor::Request& request,
+                                         std::string_view field, bool prepaid,
+                                         typename Sensor::Result* response,
                                          std::string* missing_scene_id) {
-  grpc::Status status = ValidateCameraRequest(request, limits_, field);
+  grpc::Status status = Sensor::Validate(request, limits_, field);
   if (!status.ok()) return status;
   std::shared_ptr<RequestMemoryBudget::Reservation> memory;
   status = AdmitRequestMemory(RequestMemoryBytes(request), field, prepaid, &memory);
   if (!status.ok()) return status;
   std::shared_ptr<const Scene> scene;
-  if (!(status = FindScene(request.context(), field, &scene, missing_scene_id)).ok()) {
-    return status;
-  }
-  thread_local CameraFrameScratch scratch;
-  try {
-    // A frame is drawn in one pass: the stop is checked before it.
-    CheckRenderStop();
-    RenderCameraFrame(*cameras_, *scene, ToEigen(request.context().vehicle_pose_ned()),
-                      MakeCameraParams(request.spec()), request.context().seed(),
-                      request.context().t_s(), &scratch, response);
-  } catch (const std::invalid_argument& e) {
-    // Only the lens distortion plan throws this: coefficients that fold the image.
-    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                        Prefixed(field, std::string("spec.distortion: ") + e.what()));
-  }
-  return grpc::Status::OK;
+  status = FindScene(request.context(), field, &scene, missing_scene_id);
+  if (!status.ok()) return status;
+  thread_local typename Sensor::Scratch scratch;
+  const v1::FrameContext& context = request.context();
+  const SensorFrame frame{.scene = *scene,
+                          .X_WB = ToEigen(context.vehicle_pose_ned()),
+                          .seed = context.seed(),
+                          .t_s = context.t_s(),
+                          .cameras = *cameras_,
+                          .field = field};
+  return Sensor::Render(frame, request, &scratch, response);
 }
 
-grpc::Status RenderServiceImpl::RenderCamera(grpc::ServerContext* context,
-                                             const v1::CameraRequest* request,
-                                             v1::CameraResult* response) {
+template <typename Sensor>
+grpc::Status RenderServiceImpl::RenderUnary(grpc::ServerContext* context,
+                                            const typename Sensor::Request& request,
+                                            typename Sensor::Result* response) {
   const Clock::time_point start = Clock::now();
   grpc::Status status = Authorize(*context);
   if (status.ok()) {
-    status = RunOnWorker(context, "RenderCamera",
-                         [&] { return DoCamera(*request, "", /*prepaid=*/false, response, nullptr); });
+    status = RunOnWorker(context, Sensor::kRpc, [&] {
+      return DoSensor<Sensor>(request, "", /*prepaid=*/false, response, nullptr);
+    });
   }
-  Record("camera", status, start, 0);
-  return status;
-}
-
-grpc::Status RenderServiceImpl::RenderSideScan(grpc::ServerContext* context,
-                                               const v1::SideScanRequest* request,
-                                               v1::SideScanResult* response) {
-  const Clock::time_point start = Clock::now();
-  grpc::Status status = Authorize(*context);
-  if (status.ok()) {
-    status = RunOnWorker(context, "RenderSideScan",
-                         [&] { return DoSideScan(*request, "", /*prepaid=*/false, response, nullptr); });
-  }
-  Record("side_scan", status, start, status.ok() ? response->rays_traced() : 0);
-  return status;
-}
-
-grpc::Status RenderServiceImpl::RenderMultibeam(grpc::ServerContext* context,
-                                                const v1::MultibeamRequest* request,
-                                                v1::MultibeamResult* response) {
-  const Clock::time_point start = Clock::now();
-  grpc::Status status = Authorize(*context);
-  if (status.ok()) {
-    status = RunOnWorker(context, "RenderMultibeam",
-                         [&] { return DoMultibeam(*request, "", /*prepaid=*/false, response, nullptr); });
-  }
-  Record("multibeam", status, start, status.ok() ? response->rays_traced() : 0);
+  Record(Sensor::kName, status, start, status.ok() ? Sensor::RaysTraced(*response) : 0);
   return status;
 }
 
 grpc::Status RenderServiceImpl::RenderEchoSounder(grpc::ServerContext* context,
                                                   const v1::EchoSounderRequest* request,
                                                   v1::EchoSounderResult* response) {
-  const Clock::time_point start = Clock::now();
-  grpc::Status status = Authorize(*context);
-  if (status.ok()) {
-    status = RunOnWorker(context, "RenderEchoSounder",
-                         [&] { return DoEchoSounder(*request, "", /*prepaid=*/false, response, nullptr); });
-  }
-  Record("echo_sounder", status, start, status.ok() ? response->rays_traced() : 0);
-  return status;
+  return RenderUnary<EchoSounderSensor>(context, *request, response);
+}
+
+grpc::Status RenderServiceImpl::RenderSideScan(grpc::ServerContext* context,
+                                               const v1::SideScanRequest* request,
+                                               v1::SideScanResult* response) {
+  return RenderUnary<SideScanSensor>(context, *request, response);
+}
+
+grpc::Status RenderServiceImpl::RenderMultibeam(grpc::ServerContext* context,
+                                                const v1::MultibeamRequest* request,
+                                                v1::MultibeamResult* response) {
+  return RenderUnary<MultibeamSensor>(context, *request, response);
+}
+
+grpc::Status RenderServiceImpl::RenderCamera(grpc::ServerContext* context,
+                                             const v1::CameraRequest* request,
+                                             v1::CameraResult* response) {
+  return RenderUnary<CameraSensor>(context, *request, response);
 }
 
 grpc::Status RenderServiceImpl::DoRender(const v1::RenderRequest& request,
                                          v1::RenderResult* result) {
   std::string* missing = result->mutable_missing_scene_id();
-  switch (request.sensor_case()) {
-    case v1::RenderRequest::kEchoSounder:
-      return DoEchoSounder(request.echo_sounder(), "echo_sounder", /*prepaid=*/true,
-                           result->mutable_echo_sounder(), missing);
-    case v1::RenderRequest::kSideScan:
-      return DoSideScan(request.side_scan(), "side_scan", /*prepaid=*/true, result->mutable_side_scan(),
-                        missing);
-    case v1::RenderRequest::kMultibeam:
-      return DoMultibeam(request.multibeam(), "multibeam", /*prepaid=*/true, result->mutable_multibeam(),
-                         missing);
-    case v1::RenderRequest::kCamera:
-      return DoCamera(request.camera(), "camera", /*prepaid=*/true, result->mutable_camera(), missing);
-    case v1::RenderRequest::SENSOR_NOT_SET:
-      break;
-  }
+  grpc::Status status;
+  const bool sensor_set = VisitSensor(request.sensor_case(), [&](auto kind) {
+    using Sensor = decltype(kind);
+    // On a stream, the sensor's oneof field prefixes its errors' fields.
+    status = DoSensor<Sensor>(Sensor::Of(request), Sensor::kName, /*prepaid=*/true,
+                              Sensor::MutableOf(result), missing);
+  });
+  if (sensor_set) return status;
   return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
                       "sensor must be set (one of: echo_sounder, side_scan, multibeam, camera), "
                       "or scene_upload");
@@ -742,7 +636,8 @@ void RenderServiceImpl::HandleStreamFrame(StreamSession* session, v1::RenderRequ
     } else {
       result.clear_missing_scene_id();
     }
-    Record(SensorName(*owned), status, start, RaysTraced(result));
+    const FrameMetrics metrics = MetricsOf(*owned, result, status);
+    Record(metrics.sensor, status, start, metrics.rays);
     session->Answer(std::move(result), memory);
   };
   const uint64_t sequence = owned->sequence();

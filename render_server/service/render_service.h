@@ -128,18 +128,18 @@ class RenderServiceImpl final : public v1::RenderService::Service {
   grpc::Status Authorize(const grpc::ServerContext& context) const;
   grpc::Status DoLoadScene(v1::SceneDescription scene, const std::string& expected_id,
                            v1::SceneInfo* response);
-  // prepaid: the request's memory was reserved when it was read (a stream's frame);
+  // One frame of a sensor kind (sensor_traits.h): validated, its memory admitted, its
+  // scene found, rendered. field: its path in the request ("" unary, the oneof field on a
+  // stream). prepaid: its memory was reserved when it was read (a stream's frame);
   // otherwise it is reserved here, after validation.
-  grpc::Status DoEchoSounder(const v1::EchoSounderRequest& request, std::string_view field,
-                             bool prepaid, v1::EchoSounderResult* response,
-                             std::string* missing_scene_id);
-  grpc::Status DoSideScan(const v1::SideScanRequest& request, std::string_view field, bool prepaid,
-                          v1::SideScanResult* response, std::string* missing_scene_id);
-  grpc::Status DoMultibeam(const v1::MultibeamRequest& request, std::string_view field,
-                           bool prepaid, v1::MultibeamResult* response,
-                           std::string* missing_scene_id);
-  grpc::Status DoCamera(const v1::CameraRequest& request, std::string_view field, bool prepaid,
-                        v1::CameraResult* response, std::string* missing_scene_id);
+  template <typename Sensor>
+  grpc::Status DoSensor(const typename Sensor::Request& request, std::string_view field,
+                        bool prepaid, typename Sensor::Result* response,
+                        std::string* missing_scene_id);
+  // A unary render rpc: authorized, rendered on a worker, recorded in the metrics.
+  template <typename Sensor>
+  grpc::Status RenderUnary(grpc::ServerContext* context, const typename Sensor::Request& request,
+                           typename Sensor::Result* response);
   // OK when bytes for the request at `field` are admitted: prepaid only checks that they
   // fit at all, else they are reserved into *held.
   grpc::Status AdmitRequestMemory(uint64_t bytes, std::string_view field, bool prepaid,
