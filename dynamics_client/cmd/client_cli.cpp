@@ -88,7 +88,8 @@ void WritePortFile(const std::string& path, int port) {
 
 int DynamicsClientMain(int argc, char** argv) {
   // git-style: `dynamics_client dataset|import ...` runs dynamics_client-dataset|-import
-  // with the same words (proto/sibling_tool.h).
+  // with the same words (proto/sibling_tool.h). The binary's main execs them; called in
+  // a process (the tests), they run as a child waited for.
   for (const char* tool : {"dataset", "import"}) {
     if (argc >= 2 && std::string(argv[1]) == tool) {
       try {

@@ -18,6 +18,7 @@
 
 #include "bathyray/v1/render_service.pb.h"
 #include "proto/frames.h"
+#include "proto/service_limits.h"
 #include "render_server/acoustic/echo_sounder.h"
 #include "render_server/acoustic/multibeam.h"
 #include "render_server/acoustic/side_scan.h"
@@ -25,7 +26,6 @@
 #include "render_server/camera/camera_frame.h"
 #include "render_server/scene/scene.h"
 #include "render_server/service/request_validation.h"
-#include "render_server/service/service_limits.h"
 
 namespace bathyray {
 
