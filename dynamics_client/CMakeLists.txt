@@ -46,7 +46,7 @@ target_link_libraries(bathyray_dynamics_client
   PUBLIC bathyray::proto
   PRIVATE bathyray::render_server CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
           opencv_core opencv_imgcodecs opencv_imgproc Coin::Coin assimp::assimp pugixml::pugixml
-          civetweb::civetweb bathyray::warnings)
+          civetweb::civetweb PkgConfig::LIBPNG JPEG::JPEG bathyray::warnings)
 target_compile_definitions(bathyray_dynamics_client PRIVATE
   BATHYRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BATHYRAY_CONSOLE_WWW_DIR="${BATHYRAY_CONSOLE_WWW_DIR}")

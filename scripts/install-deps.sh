@@ -8,6 +8,7 @@ PACKAGES=(
   libembree-dev                       # Embree 3.13: acoustic ray tracing
   libosmesa6-dev                      # OSMesa (llvmpipe): camera rasterisation
   libopencv-dev                       # image encoding, PNG heightmaps
+  libpng-dev libjpeg62-turbo-dev      # the client's PNG and JPEG files, without OpenCV
   libeigen3-dev                       # dynamics, frames
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc grpc-proto
   libcgal-dev libgmp-dev libmpfr-dev  # meshes, Delaunay triangulation, readers
