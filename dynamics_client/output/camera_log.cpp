@@ -9,8 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include "dynamics_client/output/image_codec.h"
 
 namespace bathyray {
 namespace {
@@ -28,16 +27,6 @@ void CheckSize(const std::string& bytes, size_t per_pixel, uint32_t width, uint3
                              " bytes, expected " + std::to_string(expected) + " for " +
                              std::to_string(width) + " x " + std::to_string(height));
   }
-}
-
-void Write(const std::string& path, const cv::Mat& image) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": cannot write: " + e.what());
-  }
-  if (!ok) throw std::runtime_error(path + ": cannot write");
 }
 
 // Shortest text that reads back to the same double.
@@ -66,21 +55,18 @@ std::string ImageExtension(v1::ImageEncoding encoding) {
 void WriteDepthImage(const std::string& depth_bytes, uint32_t width, uint32_t height,
                      const std::string& path) {
   CheckSize(depth_bytes, sizeof(float), width, height, path);
-  std::vector<float> depth(static_cast<size_t>(width) * height);
-  std::memcpy(depth.data(), depth_bytes.data(), depth_bytes.size());
+  std::vector<float> metres(static_cast<size_t>(width) * height);
+  std::memcpy(metres.data(), depth_bytes.data(), depth_bytes.size());
   const std::string ext = Lower(std::filesystem::path(path).extension().string());
-  cv::Mat metres(static_cast<int>(height), static_cast<int>(width), CV_32F, depth.data());
   if (ext == ".tif" || ext == ".tiff") {
-    Write(path, metres);
+    WriteFloat32Tiff(path, metres, width, height);
   } else if (ext == ".png") {
-    cv::Mat mm(metres.size(), CV_16U);
-    for (int v = 0; v < mm.rows; ++v) {
-      for (int u = 0; u < mm.cols; ++u) {
-        const double value = std::round(1000.0 * metres.at<float>(v, u));
-        mm.at<uint16_t>(v, u) = static_cast<uint16_t>(std::clamp(value, 0.0, 65535.0));
-      }
+    std::vector<uint16_t> mm(metres.size());
+    for (size_t i = 0; i < metres.size(); ++i) {
+      const double value = std::round(1000.0 * metres[i]);
+      mm[i] = static_cast<uint16_t>(std::clamp(value, 0.0, 65535.0));
     }
-    Write(path, mm);
+    WritePngFile(path, {mm.data(), width, height, PixelFormat::kGray16});
   } else {
     throw std::invalid_argument("--depth " + path +
                                 ": the extension must be .png (16-bit mm) or .tiff/.tif (float32 m)");
@@ -90,9 +76,9 @@ void WriteDepthImage(const std::string& depth_bytes, uint32_t width, uint32_t he
 void WriteMaskImage(const std::string& mask_bytes, uint32_t width, uint32_t height,
                     const std::string& path) {
   CheckSize(mask_bytes, sizeof(uint16_t), width, height, path);
-  cv::Mat mask(static_cast<int>(height), static_cast<int>(width), CV_16U);
-  std::memcpy(mask.data, mask_bytes.data(), mask_bytes.size());
-  Write(path, mask);
+  std::vector<uint16_t> mask(static_cast<size_t>(width) * height);
+  std::memcpy(mask.data(), mask_bytes.data(), mask_bytes.size());
+  WritePngFile(path, {mask.data(), width, height, PixelFormat::kGray16});
 }
 
 void WriteImageBytes(const std::string& bytes, const std::string& path) {

@@ -7,14 +7,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
-#include <vector>
-
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "dynamics_client/output/camera_log.h"
 #include "dynamics_client/output/csv_writer.h"
+#include "dynamics_client/output/image_codec.h"
+#include "dynamics_client/output/side_scan_waterfall.h"
 
 namespace bathyray {
 namespace {
@@ -121,16 +120,22 @@ class EchoSounderLog final : public LogBase {
   RangeStats ranges_;
 };
 
-// The waterfall: rows are pings in time order; port on the left (far to near),
-// starboard on the right (near to far), so nadir is in the middle. Grey levels map the
-// spec's quantisation range of dB linearly onto 0..255; failed pings are black rows.
+// The waterfall (output/side_scan_waterfall.h): rows are pings in time order; port on the
+// left (far to near), starboard on the right (near to far), so nadir is in the middle.
+// Grey levels map the spec's quantisation range of dB linearly onto 0..255 (kDivide);
+// failed pings are black rows. PNG with OpenCV's default compression, as it always was.
 class SideScanLog final : public LogBase {
  public:
   SideScanLog(const v1::SensorConfig& config, const std::string& base)
       : LogBase(config, base, "side_scan", kSideScanCsvHeader),
-        samples_(static_cast<int>(config.side_scan().samples_per_channel())),
-        lo_db_(config.side_scan().signal().quantisation_min_db()),
-        span_db_(std::max(1e-9, config.side_scan().signal().quantisation_max_db() - lo_db_)) {}
+        grey_(config.side_scan().signal().quantisation_min_db(),
+              std::max(1e-9, config.side_scan().signal().quantisation_max_db() -
+                                 config.side_scan().signal().quantisation_min_db()),
+              8, DbGreyScale::Fraction::kDivide) {
+    if (config.side_scan().samples_per_channel() > 0) {
+      waterfall_.emplace(config.side_scan().samples_per_channel());
+    }
+  }
 
   void Add(const v1::RenderResult& frame, bool late) override {
     Count(frame, late);
@@ -140,36 +145,27 @@ class SideScanLog final : public LogBase {
         .Add(static_cast<uint64_t>(ping.port_size())).Add(ping.sample_spacing_m())
         .Add(ping.rays_traced()).Add(static_cast<uint64_t>(late ? 1 : 0));
     csv_.EndRow();
-    if (samples_ <= 0) return;
-    const size_t row = waterfall_.size();
-    waterfall_.resize(row + 2 * static_cast<size_t>(samples_), 0);
-    if (ping.port_size() != samples_ || ping.starboard_size() != samples_) return;
-    uint8_t* pixels = waterfall_.data() + row;
-    for (int k = 0; k < samples_; ++k) {
-      pixels[samples_ - 1 - k] = Grey(ping.port(k));
-      pixels[samples_ + k] = Grey(ping.starboard(k));
+    if (!waterfall_) return;
+    const size_t n = waterfall_->samples_per_channel();
+    if (static_cast<size_t>(ping.port_size()) != n || static_cast<size_t>(ping.starboard_size()) != n) {
+      waterfall_->AddBlankRow();
+      return;
     }
+    waterfall_->AddPing(std::span<const float>(ping.port().data(), n),
+                        std::span<const float>(ping.starboard().data(), n), grey_);
   }
 
   SensorSummary Finish() override {
     SensorSummary summary = FinishBase();
-    if (samples_ > 0 && !waterfall_.empty()) {
-      const int rows = static_cast<int>(waterfall_.size() / (2 * static_cast<size_t>(samples_)));
-      const cv::Mat image(rows, 2 * samples_, CV_8UC1, waterfall_.data());
-      const std::string path = base_ + "_waterfall.png";
-      if (!cv::imwrite(path, image)) throw std::runtime_error(path + ": cannot write PNG");
+    if (waterfall_ && waterfall_->rows() > 0) {
+      WritePngFile(base_ + "_waterfall.png", waterfall_->View());
     }
     return summary;
   }
 
  private:
-  uint8_t Grey(float db) const {
-    return static_cast<uint8_t>(std::lround(std::clamp((db - lo_db_) / span_db_, 0.0, 1.0) * 255.0));
-  }
-  int samples_;
-  double lo_db_;
-  double span_db_;
-  std::vector<uint8_t> waterfall_;
+  DbGreyScale grey_;
+  std::optional<WaterfallImage<uint8_t>> waterfall_;
 };
 
 // NAME.ply: ASCII PLY of every valid detection in NED: x north, y east, z down

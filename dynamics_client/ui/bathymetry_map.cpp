@@ -5,8 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include "dynamics_client/output/image_codec.h"
 
 namespace bathyray {
 
@@ -94,7 +93,7 @@ BathymetryMap RasteriseSeabed(const std::vector<SceneMesh>& meshes, int max_cell
 }
 
 std::vector<uint8_t> BathymetryPng(const BathymetryMap& map) {
-  cv::Mat image(map.rows, map.cols, CV_8UC4);
+  std::vector<uint8_t> rgba(static_cast<size_t>(map.rows) * static_cast<size_t>(map.cols) * 4);
   const double span_m = std::max(1e-6, map.depth_max_m - map.depth_min_m);
   // Light from the north-west, 45 degrees up, in (north, east, down) = -direction of travel.
   const Eigen::Vector3d to_light = Eigen::Vector3d(1.0, -1.0, -std::sqrt(2.0)).normalized();
@@ -104,11 +103,13 @@ std::vector<uint8_t> BathymetryPng(const BathymetryMap& map) {
     return map.depth_m[static_cast<size_t>(i) * static_cast<size_t>(map.cols) + static_cast<size_t>(j)];
   };
   for (int i = 0; i < map.rows; ++i) {
-    cv::Vec4b* row = image.ptr<cv::Vec4b>(map.rows - 1 - i);  // north up
+    uint8_t* row = rgba.data() + static_cast<size_t>(map.rows - 1 - i) *  // north up
+                                     static_cast<size_t>(map.cols) * 4;
     for (int j = 0; j < map.cols; ++j) {
       const float d = depth(i, j);
+      uint8_t* pixel = row + static_cast<size_t>(j) * 4;
       if (std::isnan(d)) {
-        row[j] = cv::Vec4b(0, 0, 0, 0);
+        std::fill(pixel, pixel + 4, uint8_t{0});
         continue;
       }
       float dn = depth(i + 1, j) - depth(i - 1, j), de = depth(i, j + 1) - depth(i, j - 1);
@@ -123,13 +124,14 @@ std::vector<uint8_t> BathymetryPng(const BathymetryMap& map) {
       const double r = (200.0 + s * (10.0 - 200.0)) * shade;
       const double g = (230.0 + s * (40.0 - 230.0)) * shade;
       const double b = (240.0 + s * (110.0 - 240.0)) * shade;
-      row[j] = cv::Vec4b(cv::saturate_cast<uint8_t>(b), cv::saturate_cast<uint8_t>(g),
-                         cv::saturate_cast<uint8_t>(r), 255);
+      pixel[0] = SaturateToU8(r);
+      pixel[1] = SaturateToU8(g);
+      pixel[2] = SaturateToU8(b);
+      pixel[3] = 255;
     }
   }
-  std::vector<uint8_t> png;
-  cv::imencode(".png", image, png);
-  return png;
+  return EncodePng({rgba.data(), static_cast<uint32_t>(map.cols), static_cast<uint32_t>(map.rows),
+                    PixelFormat::kRgba8});
 }
 
 }  // namespace bathyray

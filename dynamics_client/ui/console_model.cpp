@@ -14,10 +14,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "bathyray/v1/console.pb.h"
 #include "dynamics_client/actuators/thruster.h"
 #include "dynamics_client/control/control_messages.h"
@@ -25,6 +21,8 @@
 #include "dynamics_client/guidance/mission_controller.h"
 #include "dynamics_client/mission/fault_schedule.h"
 #include "dynamics_client/mission/operating_area.h"
+#include "dynamics_client/output/image_codec.h"
+#include "dynamics_client/output/side_scan_waterfall.h"
 #include "dynamics_client/ui/name_units.h"
 
 namespace bathyray {
@@ -128,8 +126,7 @@ struct ConsoleModel::Impl {
     // Side-scan waterfall.
     bool side_scan = false;
     bool camera = false;
-    double db_lo = NAN, db_hi = NAN;
-    std::vector<float> scratch;
+    LiveWaterfallRows waterfall_levels;
     std::deque<std::vector<uint8_t>> waterfall_rows;  // history
     std::deque<double> waterfall_t_s;
     std::optional<v1::CameraImage> last_camera;  // history
@@ -382,52 +379,14 @@ struct ConsoleModel::Impl {
     pending.push_back(std::move(update));
   }
 
-  // Run thread, mu held: one waterfall row (port far -> near, starboard near -> far).
+  // Run thread, mu held: one waterfall row (output/side_scan_waterfall.h).
   void AddWaterfallRow(Slot& slot, double ping_t_s, const v1::SideScanResult& ping) {
-    const int samples = std::max(ping.port_size(), ping.starboard_size());
-    if (samples == 0) return;
-    const int width = std::min(samples, options.waterfall_samples);
-    // Running dB range: 5th and 99.5th percentiles of the finite levels, smoothed.
-    slot.scratch.clear();
-    for (float v : ping.port()) {
-      if (std::isfinite(v)) slot.scratch.push_back(v);
-    }
-    for (float v : ping.starboard()) {
-      if (std::isfinite(v)) slot.scratch.push_back(v);
-    }
-    if (!slot.scratch.empty()) {
-      const auto at = [&](double q) {
-        const size_t k = static_cast<size_t>(q * static_cast<double>(slot.scratch.size() - 1));
-        std::nth_element(slot.scratch.begin(), slot.scratch.begin() + static_cast<long>(k),
-                         slot.scratch.end());
-        return double{slot.scratch[k]};
-      };
-      const double lo = at(0.05), hi = at(0.995);
-      if (std::isnan(slot.db_lo)) {
-        slot.db_lo = lo;
-        slot.db_hi = hi;
-      } else {
-        slot.db_lo += 0.1 * (lo - slot.db_lo);
-        slot.db_hi += 0.1 * (hi - slot.db_hi);
-      }
-    }
-    const double span = std::max(1.0, slot.db_hi - slot.db_lo);
-    std::vector<uint8_t> row(static_cast<size_t>(2 * width), 0);
-    const auto pool = [&](const google::protobuf::RepeatedField<float>& levels, int k) {
-      // Bin k of width covers samples [k * n / width, (k + 1) * n / width).
-      const int n = levels.size();
-      const int a = k * n / width, b = std::max(a + 1, (k + 1) * n / width);
-      double best = -INFINITY;
-      for (int s = a; s < b && s < n; ++s) {
-        if (std::isfinite(levels[s])) best = std::max(best, double{levels[s]});
-      }
-      if (!std::isfinite(best)) return uint8_t{0};
-      return cv::saturate_cast<uint8_t>(255.0 * (best - slot.db_lo) / span);
-    };
-    for (int k = 0; k < width; ++k) {
-      row[static_cast<size_t>(width - 1 - k)] = pool(ping.port(), k);
-      row[static_cast<size_t>(width + k)] = pool(ping.starboard(), k);
-    }
+    const std::span<const uint8_t> row = slot.waterfall_levels.AddPing(
+        {ping.port().data(), static_cast<size_t>(ping.port_size())},
+        {ping.starboard().data(), static_cast<size_t>(ping.starboard_size())},
+        options.waterfall_samples);
+    if (row.empty()) return;
+    const int width = static_cast<int>(row.size() / 2);
     if (slot.pending_rows.samples() != 0 && slot.pending_rows.samples() != static_cast<uint32_t>(width)) {
       FlushWaterfall(slot);
     }
@@ -468,29 +427,34 @@ struct ConsoleModel::Impl {
 
   // Run thread, mu NOT held: the camera frame as a small JPEG (empty when undecodable).
   std::string CameraJpeg(const v1::CameraResult& camera, int* width, int* height) const {
-    cv::Mat rgb;
+    Rgb8Image rgb;
+    const uint64_t pixels = uint64_t{camera.width_px()} * camera.height_px();
     if (camera.encoding() == v1::IMAGE_ENCODING_RAW) {
-      if (camera.image().size() !=
-          static_cast<size_t>(camera.width_px()) * camera.height_px() * 3) {
-        return {};
-      }
-      cv::Mat raw(static_cast<int>(camera.height_px()), static_cast<int>(camera.width_px()), CV_8UC3,
-                  const_cast<char*>(camera.image().data()));
-      cv::cvtColor(raw, rgb, cv::COLOR_RGB2BGR);
+      if (camera.image().size() != pixels * 3) return {};
+      rgb.width = camera.width_px();
+      rgb.height = camera.height_px();
+      rgb.rgb.assign(camera.image().begin(), camera.image().end());
     } else {
-      const cv::Mat bytes(1, static_cast<int>(camera.image().size()), CV_8U,
-                          const_cast<char*>(camera.image().data()));
-      rgb = cv::imdecode(bytes, cv::IMREAD_COLOR);
+      try {
+        rgb = DecodeToRgb8({reinterpret_cast<const uint8_t*>(camera.image().data()),
+                            camera.image().size()},
+                           pixels);
+      } catch (const std::exception&) {
+        return {};  // undecodable, or larger than the camera's spec
+      }
     }
-    if (rgb.empty()) return {};
-    if (rgb.cols > options.camera_max_width_px) {
-      const double scale = static_cast<double>(options.camera_max_width_px) / rgb.cols;
-      cv::resize(rgb, rgb, cv::Size(), scale, scale, cv::INTER_AREA);
+    if (rgb.width == 0 || rgb.height == 0) return {};
+    if (rgb.width > static_cast<uint32_t>(options.camera_max_width_px)) {
+      // OpenCV's resize with a scale factor: each side rounded half to even.
+      const double scale = static_cast<double>(options.camera_max_width_px) / rgb.width;
+      const auto side = [scale](uint32_t n) {
+        return static_cast<uint32_t>(std::max(1.0, std::nearbyint(n * scale)));
+      };
+      rgb = DownscaleArea(rgb, side(rgb.width), side(rgb.height));
     }
-    std::vector<uint8_t> jpeg;
-    cv::imencode(".jpg", rgb, jpeg, {cv::IMWRITE_JPEG_QUALITY, 75});
-    *width = rgb.cols;
-    *height = rgb.rows;
+    const std::vector<uint8_t> jpeg = EncodeJpeg(rgb, 75);
+    *width = static_cast<int>(rgb.width);
+    *height = static_cast<int>(rgb.height);
     return std::string(jpeg.begin(), jpeg.end());
   }
 };

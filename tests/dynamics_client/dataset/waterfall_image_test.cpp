@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
@@ -137,6 +138,60 @@ TEST(WaterfallImageTest, SameInputGivesIdenticalPngBytes) {
   RandomWaterfall(9, 64, 40).WriteMaskPng(a);
   RandomWaterfall(9, 64, 40).WriteMaskPng(b);
   EXPECT_EQ(ReadFileBytes(a), ReadFileBytes(b));
+}
+
+// The files as they were written with OpenCV (zlib level 6, default strategy) from the
+// formula the datasets always used: byte for byte.
+TEST(WaterfallImageTest, PngsEqualTheOpenCvOnes) {
+  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 6, cv::IMWRITE_PNG_STRATEGY,
+                                   cv::IMWRITE_PNG_STRATEGY_DEFAULT};
+  const auto old_grey = [](float db, double min_db, double max_db, double top) -> uint16_t {
+    if (std::isnan(db)) return 0;
+    const double t = std::clamp((static_cast<double>(db) - min_db) * (1.0 / (max_db - min_db)), 0.0, 1.0);
+    return static_cast<uint16_t>(std::lround(t * top));
+  };
+  const WaterfallBuilder builder = RandomWaterfall(31, 100, 50);
+  const int rows = 50, cols = 200;
+  for (const int bits : {8, 16}) {
+    cv::Mat image(rows, cols, bits == 8 ? CV_8UC1 : CV_16UC1);
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c) {
+        const uint16_t q = old_grey(builder.db()[static_cast<size_t>(r * cols + c)], 0.0, 60.0,
+                                    bits == 8 ? 255.0 : 65535.0);
+        if (bits == 8) {
+          image.at<uint8_t>(r, c) = static_cast<uint8_t>(q);
+        } else {
+          image.at<uint16_t>(r, c) = q;
+        }
+      }
+    }
+    const std::string ours = TempPath("ours.png"), theirs = TempPath("opencv.png");
+    ASSERT_TRUE(cv::imwrite(theirs, image, params));
+    builder.WritePng(ours, bits, 0.0, 60.0);
+    EXPECT_EQ(ReadFileBytes(ours), ReadFileBytes(theirs)) << bits << " bits";
+  }
+  const std::string ours = TempPath("ours_mask.png"), theirs = TempPath("opencv_mask.png");
+  ASSERT_TRUE(cv::imwrite(theirs,
+                          cv::Mat(rows, cols, CV_16UC1, const_cast<uint16_t*>(builder.ids().data())),
+                          params));
+  builder.WriteMaskPng(ours);
+  EXPECT_EQ(ReadFileBytes(ours), ReadFileBytes(theirs));
+
+  // The multibeam water column: rows = bins, columns = beams.
+  const uint32_t beams = 32, bins = 90;
+  SplitMix64 rng(4);
+  std::vector<float> db(beams * bins);
+  for (float& v : db) v = static_cast<float>(rng.NextUniform() * 80.0 - 10.0);
+  cv::Mat column(static_cast<int>(bins), static_cast<int>(beams), CV_8UC1);
+  for (uint32_t bin = 0; bin < bins; ++bin) {
+    for (uint32_t beam = 0; beam < beams; ++beam) {
+      column.at<uint8_t>(static_cast<int>(bin), static_cast<int>(beam)) =
+          static_cast<uint8_t>(old_grey(db[beam * bins + bin], 0.0, 60.0, 255.0));
+    }
+  }
+  ASSERT_TRUE(cv::imwrite(theirs, column, params));
+  WriteWaterColumnPng(ours, beams, bins, db, 0.0, 60.0);
+  EXPECT_EQ(ReadFileBytes(ours), ReadFileBytes(theirs));
 }
 
 TEST(WaterfallImageTest, WaterColumnRowsAreRangeBinsColumnsAreBeams) {

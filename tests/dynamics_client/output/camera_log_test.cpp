@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "proto/proto_conversions.h"
+#include "proto/random.h"
 
 namespace bathyray {
 namespace {
@@ -76,6 +79,48 @@ TEST(CameraLogTest, WritesNumberedFramesAndCsv) {
                 "000000,0.5,0,1,2,3.5,1,0,0,0,000000.rgb\n"
                 "000001,1,8,0,0,0,0,0,0,0,\n"
                 "000002,1.5,0,1,2,3.5,1,0,0,0,000002.rgb\n");
+}
+
+// The depth and mask files as OpenCV's imwrite wrote them before image_codec: byte for byte.
+TEST(CameraLogTest, DepthAndMaskFilesEqualTheOpenCvOnes) {
+  const std::string dir = ::testing::TempDir() + "camera_log_test_opencv/";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  constexpr int kWidth = 161, kHeight = 120;
+  SplitMix64 rng(8);
+  std::vector<float> metres(kWidth * kHeight);
+  std::vector<uint16_t> ids(kWidth * kHeight);
+  for (size_t i = 0; i < metres.size(); ++i) {
+    // Nothing (0), ordinary ranges, whole millimetres and half ones, beyond 65.535 m.
+    metres[i] = static_cast<float>(80.0 * rng.NextUniform());
+    if (i % 7 == 0) metres[i] = 0.0f;
+    if (i % 11 == 0) metres[i] = static_cast<float>(std::round(metres[i] * 2000.0) / 2000.0);
+    ids[i] = static_cast<uint16_t>(i % 13 == 0 ? 65535 : (i / 500) % 6);
+  }
+  const std::string depth(reinterpret_cast<const char*>(metres.data()), metres.size() * 4);
+  const std::string mask(reinterpret_cast<const char*>(ids.data()), ids.size() * 2);
+  WriteDepthImage(depth, kWidth, kHeight, dir + "depth.tiff");
+  WriteDepthImage(depth, kWidth, kHeight, dir + "depth.TIF");
+  WriteDepthImage(depth, kWidth, kHeight, dir + "depth.png");
+  WriteMaskImage(mask, kWidth, kHeight, dir + "mask.png");
+
+  cv::Mat cv_metres(kHeight, kWidth, CV_32F, metres.data());
+  ASSERT_TRUE(cv::imwrite(dir + "cv_depth.tiff", cv_metres));
+  cv::Mat cv_mm(kHeight, kWidth, CV_16U);
+  for (int v = 0; v < kHeight; ++v) {
+    for (int u = 0; u < kWidth; ++u) {
+      const double value = std::round(1000.0 * cv_metres.at<float>(v, u));
+      cv_mm.at<uint16_t>(v, u) = static_cast<uint16_t>(std::clamp(value, 0.0, 65535.0));
+    }
+  }
+  ASSERT_TRUE(cv::imwrite(dir + "cv_depth.png", cv_mm));
+  ASSERT_TRUE(cv::imwrite(dir + "cv_mask.png", cv::Mat(kHeight, kWidth, CV_16U, ids.data())));
+
+  EXPECT_EQ(Read(dir + "depth.tiff"), Read(dir + "cv_depth.tiff"));
+  EXPECT_EQ(Read(dir + "depth.TIF"), Read(dir + "cv_depth.tiff"));
+  EXPECT_EQ(Read(dir + "depth.png"), Read(dir + "cv_depth.png"));
+  EXPECT_EQ(Read(dir + "mask.png"), Read(dir + "cv_mask.png"));
+  EXPECT_GT(Read(dir + "mask.png").size(), 100u);
 }
 
 TEST(CameraLogTest, RejectsOtherSensorsAndShortBuffers) {

@@ -9,14 +9,18 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <thread>
 
+#include <google/protobuf/util/json_util.h>
 #include <nlohmann/json.hpp>
 
 #include "bathyray/v1/console.pb.h"
 #include "dynamics_client/dynamics/vehicle_model.h"
+#include "dynamics_client/output/image_codec.h"
 #include "proto/frames.h"
 
 namespace bathyray {
@@ -290,6 +294,91 @@ TEST_F(ConsoleModelTest, SideScanCoverageIsTheAnalyticSwath) {
   ASSERT_EQ(waterfall["t_s"].size(), 2u);
   // base64 of 400 bytes
   EXPECT_EQ(waterfall["rows"].get<std::string>().size(), 4 * ((400 + 2) / 3));
+}
+
+// Camera frames reach the page as JPEGs at most camera_max_width_px wide, both sides scaled
+// by one factor and rounded (1000 x 333 -> 480 x 160), colours kept in RGB order; a frame
+// that does not decode sends nothing.
+TEST_F(ConsoleModelTest, CameraFramesBecomeSmallJpegs) {
+  ConsoleModelOptions options;
+  options.camera_period_wall_s = 0.0;
+  ConsoleModel console(setup_, FlatMap(), options);
+  ControlVehicleInfo info;
+  info.vehicle = model_.name;
+  info.model = &model_;
+  info.step_s = 0.01;
+  info.duration_s = 240.0;
+  info.sensors = {"camera"};
+  console.Start(info);
+  const auto take_camera = [&]() {
+    std::vector<std::string> texts;
+    console.TakeUpdates(&texts);
+    std::optional<v1::CameraImage> camera;
+    for (const std::string& text : texts) {
+      v1::ConsoleUpdate update;
+      EXPECT_TRUE(google::protobuf::util::JsonStringToMessage(text, &update).ok());
+      if (update.has_camera()) camera = update.camera();
+    }
+    return camera;
+  };
+  const auto pixel = [](const Rgb8Image& image, uint32_t x, uint32_t y) {
+    const uint8_t* p = image.rgb.data() + (static_cast<size_t>(y) * image.width + x) * 3;
+    return std::array<int, 3>{p[0], p[1], p[2]};
+  };
+  const auto near = [](std::array<int, 3> got, std::array<int, 3> want) {
+    for (int c = 0; c < 3; ++c) {
+      if (std::abs(got[c] - want[c]) > 6) return false;
+    }
+    return true;
+  };
+
+  v1::RenderResult raw;
+  v1::CameraResult* frame = raw.mutable_camera();
+  frame->set_encoding(v1::IMAGE_ENCODING_RAW);
+  frame->set_width_px(1000);
+  frame->set_height_px(333);
+  std::string rgb;
+  for (int i = 0; i < 1000 * 333; ++i) rgb += {char(200), char(60), char(20)};
+  frame->set_image(rgb);
+  console.OnFrame("camera", 1.0, 1, false, raw);
+  std::optional<v1::CameraImage> sent = take_camera();
+  ASSERT_TRUE(sent.has_value());
+  EXPECT_EQ(sent->width_px(), 480u);
+  EXPECT_EQ(sent->height_px(), 160u);
+  const std::span<const uint8_t> jpeg(reinterpret_cast<const uint8_t*>(sent->jpeg().data()),
+                                      sent->jpeg().size());
+  Rgb8Image image = DecodeToRgb8(jpeg, 480 * 160);
+  EXPECT_EQ(image.width, 480u);
+  EXPECT_EQ(image.height, 160u);
+  EXPECT_TRUE(near(pixel(image, 240, 80), {200, 60, 20}));
+
+  // A PNG frame narrower than the limit keeps its size: left half red, right half blue.
+  Rgb8Image halves{320, 240, std::vector<uint8_t>(320 * 240 * 3)};
+  for (uint32_t y = 0; y < 240; ++y) {
+    for (uint32_t x = 0; x < 320; ++x) {
+      uint8_t* p = halves.rgb.data() + (y * 320 + x) * 3;
+      p[0] = x < 160 ? 220 : 10;
+      p[2] = x < 160 ? 10 : 220;
+    }
+  }
+  const std::vector<uint8_t> png = EncodePng({halves.rgb.data(), 320, 240, PixelFormat::kRgb8});
+  frame->set_encoding(v1::IMAGE_ENCODING_PNG);
+  frame->set_width_px(320);
+  frame->set_height_px(240);
+  frame->set_image(std::string(png.begin(), png.end()));
+  console.OnFrame("camera", 2.0, 2, false, raw);
+  sent = take_camera();
+  ASSERT_TRUE(sent.has_value());
+  EXPECT_EQ(sent->width_px(), 320u);
+  EXPECT_EQ(sent->height_px(), 240u);
+  image = DecodeToRgb8({reinterpret_cast<const uint8_t*>(sent->jpeg().data()), sent->jpeg().size()},
+                       320 * 240);
+  EXPECT_TRUE(near(pixel(image, 40, 120), {220, 0, 10}));
+  EXPECT_TRUE(near(pixel(image, 280, 120), {10, 0, 220}));
+
+  frame->set_image("not an image");
+  console.OnFrame("camera", 3.0, 3, false, raw);
+  EXPECT_FALSE(take_camera().has_value());
 }
 
 TEST_F(ConsoleModelTest, FleetVehiclesAreWatchedWithTheirTracks) {
