@@ -15,7 +15,7 @@
 # command line (proto/sibling_tool.h):
 #   dataset  -> dynamics_client-dataset   (uses render_server's scene and camera)
 #   import   -> dynamics_client-import    (Coin, Assimp, OpenCV, pugixml)
-bathyray_folder_library(output FOLDER output DEPENDS proto LIBS opencv_core opencv_imgcodecs opencv_imgproc)
+bathyray_folder_library(output FOLDER output DEPENDS proto LIBS PkgConfig::LIBPNG JPEG::JPEG)
 bathyray_folder_library(environment FOLDER environment DEPENDS proto)
 bathyray_folder_library(actuators FOLDER actuators DEPENDS proto)
 bathyray_folder_library(dynamics FOLDER dynamics DEPENDS actuators environment proto)
@@ -57,8 +57,7 @@ if(BATHYRAY_CONSOLE)
   add_custom_target(console_www ALL DEPENDS ${BATHYRAY_CONSOLE_WWW_DIR}/index.html)
 endif()
 bathyray_folder_library(ui FOLDER ui DEPENDS mission control guidance actuators output transport http proto
-  LIBS civetweb::civetweb nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_imgproc
-       Threads::Threads)
+  LIBS civetweb::civetweb nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(bathyray_ui PRIVATE BATHYRAY_CONSOLE_WWW_DIR="${BATHYRAY_CONSOLE_WWW_DIR}")
 if(BATHYRAY_CONSOLE)
   add_dependencies(bathyray_ui console_www)
@@ -71,8 +70,7 @@ bathyray_folder_library(cmd FOLDER cmd DEPENDS ui mission control sensors output
 # The products above the flight simulator.
 bathyray_folder_library(dataset FOLDER dataset DEPENDS mission output transport scene acoustic camera proto
   EXCLUDE dataset_main.cpp
-  LIBS CLI11::CLI11 nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs opencv_imgproc
-       Threads::Threads)
+  LIBS CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(bathyray_dataset PRIVATE BATHYRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bathyray_folder_library(import FOLDER import DEPENDS mission dynamics output scene proto
   EXCLUDE import_main.cpp
