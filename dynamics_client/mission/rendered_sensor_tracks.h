@@ -25,7 +25,7 @@
 #include "bathyray/v1/fault.pb.h"
 #include "bathyray/v1/render_service.pb.h"
 #include "bathyray/v1/sensors.pb.h"
-#include "dynamics_client/dynamics/vehicle_state.h"
+#include "proto/vehicle_state.h"
 #include "dynamics_client/mission/pacer.h"
 #include "dynamics_client/mission/run_summary.h"
 #include "dynamics_client/output/sensor_log.h"
