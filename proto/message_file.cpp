@@ -4,12 +4,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -144,32 +147,93 @@ void YamlToJson(const YAML::Node& node, std::string* out, JsonBudget* budget) {
   }
 }
 
-// protobuf names the offending field in its message; find the first YAML line that
-// mentions it so the user is pointed at the line.
-std::string LocateField(std::string_view text, const std::string& error) {
-  static const std::regex kField(R"(([A-Za-z_][A-Za-z0-9_]*))");
-  std::smatch match;
-  std::string candidates = error;
-  std::string best;
-  for (auto it = std::sregex_iterator(candidates.begin(), candidates.end(), kField);
-       it != std::sregex_iterator(); ++it) {
-    const std::string word = (*it)[1];
-    if (word.find('_') == std::string::npos) continue;  // field names carry units: x_m
-    best = word;
-    break;
+// protobuf's JSON parser reports a value a field does not take as
+// `(path.to.field[2]): invalid value "V" for type T`, T being
+// `type.googleapis.com/package.Enum` for an enum. Parsed by hand: std::regex recurses per
+// character, and V is the user's text, of any length.
+struct InvalidValue {
+  std::string field;  // the path's last field name
+  std::string value;
+  std::string type;
+};
+
+std::optional<InvalidValue> ParseInvalidValue(const std::string& error) {
+  constexpr std::string_view kValue = "): invalid value \"";
+  constexpr std::string_view kType = "\" for type ";
+  if (error.empty() || error[0] != '(') return std::nullopt;
+  const auto path_end = error.find(kValue);
+  const auto value_end = error.rfind(kType);
+  if (path_end == std::string::npos || value_end == std::string::npos || value_end < path_end + kValue.size()) {
+    return std::nullopt;
   }
-  if (best.empty()) return {};
+  const std::string path = error.substr(1, path_end - 1);
+  const auto dot = path.rfind('.');
+  InvalidValue parts;
+  parts.field = dot == std::string::npos ? path : path.substr(dot + 1);
+  parts.field = parts.field.substr(0, parts.field.find('['));  // materials[2]
+  parts.value = error.substr(path_end + kValue.size(), value_end - path_end - kValue.size());
+  parts.type = error.substr(value_end + kType.size());
+  return parts;
+}
+
+// For a bad enum value, the names the field takes, e.g. " (accepted: gaussian, sinc)".
+std::string AcceptedEnumNames(const std::string& error, const google::protobuf::Message& message) {
+  constexpr std::string_view kTypeUrl = "type.googleapis.com/";
+  const std::optional<InvalidValue> invalid = ParseInvalidValue(error);
+  if (!invalid || invalid->type.rfind(kTypeUrl, 0) != 0) return {};
+  const google::protobuf::EnumDescriptor* type =
+      message.GetDescriptor()->file()->pool()->FindEnumTypeByName(invalid->type.substr(kTypeUrl.size()));
+  if (type == nullptr) return {};
+  std::string names;
+  for (int i = 0; i < type->value_count(); ++i) {
+    names += i == 0 ? " (accepted: " : ", ";
+    names += type->value(i)->name();
+  }
+  return names.empty() ? names : names + ")";
+}
+
+// The number of the first line of text containing every needle, or 0.
+int FirstLineWith(std::string_view text, std::initializer_list<std::string_view> needles) {
   std::istringstream lines{std::string(text)};
   std::string line;
   int number = 0;
   while (std::getline(lines, line)) {
     ++number;
-    const auto pos = line.find(best);
-    if (pos != std::string::npos) {
-      return "line " + std::to_string(number) + ": ";
+    if (std::all_of(needles.begin(), needles.end(),
+                    [&](std::string_view needle) { return line.find(needle) != std::string::npos; })) {
+      return number;
     }
   }
-  return {};
+  return 0;
+}
+
+// protobuf names the offending field in its message; find the first YAML line that
+// mentions it (with the bad value, when the message quotes one) so the user is pointed
+// at the line.
+std::string LocateField(std::string_view text, const std::string& error) {
+  int number = 0;
+  if (const std::optional<InvalidValue> invalid = ParseInvalidValue(error)) {
+    number = FirstLineWith(text, {invalid->field, invalid->value});
+  }
+  // Else the message's first word with an underscore (field names carry units: x_m).
+  // Scanned by hand, not with std::regex: the message may quote a long value.
+  const auto starts_word = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  const auto in_word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t begin = 0; number == 0 && begin < error.size();) {
+    if (!starts_word(error[begin])) {
+      ++begin;
+      continue;
+    }
+    std::size_t end = begin;
+    while (end < error.size() && in_word(error[end])) ++end;
+    const std::string_view word = std::string_view(error).substr(begin, end - begin);
+    if (word.find('_') != std::string_view::npos) {
+      number = FirstLineWith(text, {word});
+      break;
+    }
+    begin = end;
+  }
+  return number > 0 ? "line " + std::to_string(number) + ": " : std::string();
 }
 
 }  // namespace
@@ -252,7 +316,8 @@ void ParseMessageText(std::string_view text, std::string_view source_name,
   if (!status.ok()) {
     const std::string message(status.message());
     throw std::runtime_error(name + ": " + LocateField(text, message) + "does not match " +
-                             out->GetDescriptor()->full_name() + ": " + message);
+                             out->GetDescriptor()->full_name() + ": " + message +
+                             AcceptedEnumNames(message, *out));
   }
 }
 

@@ -52,7 +52,7 @@ v1::MultibeamSpec DefaultMultibeamSpec() {
   *spec.mutable_mount_body() = DownLookingMount();
   spec.set_beam_count(256);
   spec.set_swath_angle_rad(120.0 * kDegToRad);
-  spec.set_spacing("equiangular");
+  spec.set_spacing(v1::MultibeamSpec::equiangular);
   spec.mutable_along_track()->set_beamwidth_rad(1.0 * kDegToRad);
   spec.mutable_across_track()->set_beamwidth_rad(1.0 * kDegToRad);
   spec.set_rays_per_beam(16);

@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
-
-#include "render_server/scene/text_scan.h"
 
 namespace bathyray {
 namespace {
@@ -16,13 +13,6 @@ constexpr double kSincMinus20DbArgument = 0.9079286237796667;
 constexpr double kSincEndOfSecondSideLobe = 3.0;
 
 }  // namespace
-
-std::optional<BeamShape> ParseBeamShape(std::string_view name) {
-  const std::string lower = ToLowerAscii(name);
-  if (lower == "gaussian") return BeamShape::kGaussian;
-  if (lower == "sinc") return BeamShape::kSinc;
-  return std::nullopt;
-}
 
 double OneWayBeamGainDb(const BeamPattern& beam, double off_axis_rad) {
   const double theta = std::abs(off_axis_rad);

@@ -9,15 +9,10 @@
 // per ray.
 #pragma once
 
-#include <optional>
-#include <string_view>
-
 namespace bathyray {
 
+// The schema's BeamPatternSpec.Shape (MakeBeamPattern maps it).
 enum class BeamShape { kGaussian, kSinc };
-
-// "gaussian", "sinc", in any letter case; nullopt otherwise (including "").
-std::optional<BeamShape> ParseBeamShape(std::string_view name);
 
 struct BeamPattern {
   BeamShape shape = BeamShape::kGaussian;

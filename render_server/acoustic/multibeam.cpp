@@ -35,12 +35,23 @@ uint32_t MultibeamParams::bin_count() const {
   return static_cast<uint32_t>(RangeBinCount(max_range_m, range_resolution_m));
 }
 
+std::optional<bool> IsEquidistantSpacing(v1::MultibeamSpec::Spacing spacing) {
+  switch (spacing) {
+    case v1::MultibeamSpec::equiangular:
+      return false;
+    case v1::MultibeamSpec::equidistant:
+      return true;
+    default:
+      return std::nullopt;
+  }
+}
+
 MultibeamParams MakeMultibeamParams(const v1::MultibeamSpec& spec) {
   MultibeamParams p;
   p.X_BS = ToEigen(spec.mount_body());
   p.beam_count = spec.beam_count();
   p.swath_angle_rad = spec.swath_angle_rad();
-  p.equidistant = spec.spacing() == "equidistant";
+  p.equidistant = IsEquidistantSpacing(spec.spacing()).value_or(false);
   p.along_track = MakeBeamPattern(spec.along_track());
   p.across_track = MakeBeamPattern(spec.across_track());
   p.along_track_sampler = BeamSampler(p.along_track);

@@ -10,6 +10,7 @@
 // equation as in side_scan.h.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "bathyray/v1/multibeam.pb.h"
@@ -38,6 +39,11 @@ struct MultibeamParams {
 
   uint32_t bin_count() const;
 };
+
+// The schema's spacing as MultibeamParams::equidistant; nullopt for a number the schema
+// does not name (a request built from another schema version, or by hand), which
+// validation refuses.
+std::optional<bool> IsEquidistantSpacing(v1::MultibeamSpec::Spacing spacing);
 
 MultibeamParams MakeMultibeamParams(const v1::MultibeamSpec& spec);  // spec must be valid
 

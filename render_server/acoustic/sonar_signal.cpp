@@ -43,11 +43,29 @@ SoundSpeedProfile ProfileFromSpec(const v1::WaterSpec& water) {
   return SoundSpeedProfile::Make(std::move(depth), std::move(speed));
 }
 
+// The schema's shape; nullopt for a number the schema does not name (a request built
+// from another schema version, or by hand), which validation refuses.
+std::optional<BeamShape> BeamShapeOf(v1::BeamPatternSpec::Shape shape) {
+  switch (shape) {
+    case v1::BeamPatternSpec::gaussian:
+      return BeamShape::kGaussian;
+    case v1::BeamPatternSpec::sinc:
+      return BeamShape::kSinc;
+    default:
+      return std::nullopt;
+  }
+}
+
+// tvg names the law, empty meaning off; nullopt for any other text.
+std::optional<TvgMode> TvgModeOf(const v1::SonarSignalSpec& spec) {
+  return spec.tvg().empty() ? TvgMode::kOff : ParseTvgMode(spec.tvg());
+}
+
 }  // namespace
 
 std::string ValidateBeamPatternSpec(const v1::BeamPatternSpec& spec, std::string_view field) {
-  if (!spec.shape().empty() && !ParseBeamShape(spec.shape())) {
-    return Field(field, "shape") + " must be \"gaussian\" or \"sinc\", got \"" + spec.shape() + "\"";
+  if (!BeamShapeOf(spec.shape())) {
+    return Bad(Field(field, "shape"), "must be gaussian or sinc", static_cast<int>(spec.shape()));
   }
   const double bw = spec.beamwidth_rad();
   if (!(bw > 0.0 && bw < 3.14159265358979)) {
@@ -68,7 +86,7 @@ std::string ValidateSonarSignalSpec(const v1::SonarSignalSpec& spec, std::string
   if (!(spec.pulse_length_s() >= 0.0 && spec.pulse_length_s() <= 1.0)) {
     return Bad(Field(field, "pulse_length_s"), "must be in [0, 1] s", spec.pulse_length_s());
   }
-  if (!spec.tvg().empty() && !ParseTvgMode(spec.tvg())) {
+  if (!TvgModeOf(spec)) {
     return Field(field, "tvg") + " must be one of off, 20log, 30log, 40log, got \"" + spec.tvg() + "\"";
   }
   if (!std::isfinite(spec.noise_floor_db())) {
@@ -104,7 +122,7 @@ std::string ValidateSonarSignalSpec(const v1::SonarSignalSpec& spec, std::string
 
 BeamPattern MakeBeamPattern(const v1::BeamPatternSpec& spec) {
   BeamPattern pattern;
-  pattern.shape = spec.shape().empty() ? BeamShape::kGaussian : *ParseBeamShape(spec.shape());
+  pattern.shape = BeamShapeOf(spec.shape()).value_or(BeamShape::kGaussian);
   pattern.beamwidth_rad = spec.beamwidth_rad();
   pattern.side_lobes = spec.side_lobes();
   return pattern;
@@ -115,7 +133,7 @@ SonarSignal MakeSonarSignal(const v1::SonarSignalSpec& spec, double sensor_depth
   s.frequency_hz = spec.frequency_hz();
   s.source_level_db = spec.source_level_db();
   s.pulse_length_s = spec.pulse_length_s();
-  s.tvg = spec.tvg().empty() ? TvgMode::kOff : *ParseTvgMode(spec.tvg());
+  s.tvg = TvgModeOf(spec).value_or(TvgMode::kOff);
   s.noise_floor_db = spec.noise_floor_db();
   s.speckle = spec.speckle();
   s.quantisation = Quantisation{spec.quantisation_min_db(), spec.quantisation_max_db()};

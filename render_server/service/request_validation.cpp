@@ -1,6 +1,7 @@
 #include "render_server/service/request_validation.h"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -202,11 +203,12 @@ grpc::Status ValidateMultibeamRequest(const v1::MultibeamRequest& request,
   if (!(spec.swath_angle_rad() > 0.0 && spec.swath_angle_rad() < 3.14159265358979)) {
     return Invalid(Describe(Join(f, "swath_angle_rad"), "must be in (0, pi)", spec.swath_angle_rad()));
   }
-  if (!spec.spacing().empty() && spec.spacing() != "equiangular" && spec.spacing() != "equidistant") {
-    return Invalid(Join(f, "spacing") + " must be \"equiangular\" or \"equidistant\", got \"" +
-                   spec.spacing() + "\"");
+  const std::optional<bool> equidistant = IsEquidistantSpacing(spec.spacing());
+  if (!equidistant) {
+    return Invalid(Describe(Join(f, "spacing"), "must be equiangular or equidistant",
+                            static_cast<int>(spec.spacing())));
   }
-  if (spec.spacing() == "equidistant" && spec.swath_angle_rad() >= 3.0) {
+  if (*equidistant && spec.swath_angle_rad() >= 3.0) {
     return Invalid(Describe(Join(f, "swath_angle_rad"), "must be < 3 rad for equidistant spacing",
                             spec.swath_angle_rad()));
   }

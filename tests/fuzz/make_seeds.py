@@ -145,11 +145,11 @@ REQUESTS = {
     "side_scan.bin": f"sequence: 2 side_scan {{ {CONTEXT} spec {{ "
                      "port { position_body_m {y: -0.2 z: 0.1} depression_angle_rad: 0.26 } "
                      "starboard { position_body_m {y: 0.2 z: 0.1} depression_angle_rad: 0.26 } "
-                     "max_range_m: 50 samples_per_channel: 256 along_track { shape: \"gaussian\" beamwidth_rad: 0.02 } "
-                     "across_track { shape: \"gaussian\" beamwidth_rad: 0.87 } rays_per_sample: 2 "
+                     "max_range_m: 50 samples_per_channel: 256 along_track { shape: gaussian beamwidth_rad: 0.02 } "
+                     "across_track { shape: sinc beamwidth_rad: 0.87 side_lobes: true } rays_per_sample: 2 "
                      f"{SIGNAL} ground_truth: true }} }}",
     "multibeam.bin": f"sequence: 3 multibeam {{ {CONTEXT} spec {{ {DOWN} beam_count: 64 swath_angle_rad: 2.0 "
-                     "spacing: \"equidistant\" along_track { beamwidth_rad: 0.02 } across_track { beamwidth_rad: 0.02 } "
+                     "spacing: equidistant along_track { beamwidth_rad: 0.02 } across_track { beamwidth_rad: 0.02 } "
                      f"rays_per_beam: 4 max_range_m: 80 range_resolution_m: 0.1 {SIGNAL} water_column: true }} }}",
     "camera.bin": f"sequence: 4 camera {{ {CONTEXT} spec {{ {DOWN} width_px: 64 height_px: 48 horizontal_fov_deg: 70 "
                   "near_m: 0.1 far_m: 50 water_type: \"IB\" surface_irradiance: 1 "

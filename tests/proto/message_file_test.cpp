@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <google/protobuf/util/json_util.h>
+
+#include "bathyray/v1/multibeam.pb.h"
 #include "bathyray/v1/scenario.pb.h"
 #include "bathyray/v1/vehicle.pb.h"
 
@@ -57,6 +60,69 @@ TEST(MessageFileTest, WrongTypeIsNamed) {
   v1::VehicleSpec spec;
   EXPECT_THAT([&] { ParseMessageText("mass_kg: heavy\n", "v.yaml", &spec); },
               ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("mass_kg")));
+}
+
+// protobuf quotes the bad value in its message, which is then searched for the field.
+TEST(MessageFileTest, LongBadValueIsNamedWithoutExhaustingTheStack) {
+  v1::MultibeamSpec spec;
+  const std::string yaml = "beam_count: 8\nspacing: " + std::string(200000, 'a') + "\n";
+  EXPECT_THAT([&] { ParseMessageText(yaml, "mb.yaml", &spec); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("mb.yaml: line 2: does not match")));
+  v1::VehicleSpec vehicle;
+  const std::string mass = "name: uris\nmass_kg: " + std::string(200000, 'a') + "\n";
+  EXPECT_THAT([&] { ParseMessageText(mass, "v.yaml", &vehicle); },
+              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("v.yaml: line 2: does not match")));
+}
+
+std::string Json(const google::protobuf::Message& message) {
+  google::protobuf::util::JsonPrintOptions options;
+  options.preserve_proto_field_names = true;
+  std::string json;
+  EXPECT_TRUE(google::protobuf::util::MessageToJsonString(message, &json, options).ok());
+  return json;
+}
+
+TEST(MessageFileTest, EnumFieldsReadAndPrintTheSpellingsFilesUse) {
+  v1::MultibeamSpec spec;
+  ParseMessageText("spacing: equidistant\nalong_track: {shape: sinc}\nacross_track: {shape: gaussian}\n",
+                   "mb.yaml", &spec);
+  EXPECT_EQ(spec.spacing(), v1::MultibeamSpec::equidistant);
+  EXPECT_EQ(spec.along_track().shape(), v1::BeamPatternSpec::sinc);
+  EXPECT_TRUE(spec.across_track().has_shape());
+  EXPECT_EQ(spec.across_track().shape(), v1::BeamPatternSpec::gaussian);
+  // An explicit default is echoed as written (run.json and dataset.json echo the files).
+  EXPECT_EQ(Json(spec), R"({"spacing":"equidistant","along_track":{"shape":"sinc"},"across_track":{"shape":"gaussian"}})");
+  ParseMessageText(R"({"spacing": "equiangular"})", "mb.json", &spec);
+  EXPECT_EQ(spec.spacing(), v1::MultibeamSpec::equiangular);
+
+  v1::MultibeamSpec unset;
+  ParseMessageText("beam_count: 8\nalong_track: {beamwidth_rad: 0.5}\n", "mb.yaml", &unset);
+  EXPECT_FALSE(unset.has_spacing());
+  EXPECT_EQ(unset.spacing(), v1::MultibeamSpec::equiangular);
+  EXPECT_FALSE(unset.along_track().has_shape());
+  EXPECT_EQ(unset.along_track().shape(), v1::BeamPatternSpec::gaussian);
+  EXPECT_EQ(Json(unset), R"({"beam_count":8,"along_track":{"beamwidth_rad":0.5}})");
+}
+
+TEST(MessageFileTest, BadEnumValueIsNamedWithItsLineAndTheAcceptedNames) {
+  v1::MultibeamSpec spec;
+  EXPECT_THAT([&] {
+    ParseMessageText("beam_count: 8\nalong_track: {beamwidth_rad: 0.02}\nacross_track: {shape: box}\n", "mb.yaml",
+                     &spec);
+  },
+              ::testing::ThrowsMessage<std::runtime_error>(
+                  AllOf(HasSubstr("mb.yaml: line 3: does not match bathyray.v1.MultibeamSpec"),
+                        HasSubstr("across_track.shape"), HasSubstr("\"box\""),
+                        HasSubstr("(accepted: gaussian, sinc)"))));
+  // Value names are matched exactly, letter case included.
+  EXPECT_THAT([&] { ParseMessageText("beam_count: 8\nspacing: Equidistant\n", "mb.yaml", &spec); },
+              ::testing::ThrowsMessage<std::runtime_error>(
+                  AllOf(HasSubstr("mb.yaml: line 2: "), HasSubstr("spacing"), HasSubstr("\"Equidistant\""),
+                        HasSubstr("(accepted: equiangular, equidistant)"))));
+  EXPECT_THAT([&] { ParseMessageText(R"({"spacing": "random"})", "mb.json", &spec); },
+              ::testing::ThrowsMessage<std::runtime_error>(
+                  AllOf(HasSubstr("mb.json: line 1: "), HasSubstr("\"random\""),
+                        HasSubstr("(accepted: equiangular, equidistant)"))));
 }
 
 TEST(MessageFileTest, BrokenYamlGivesItsLine) {

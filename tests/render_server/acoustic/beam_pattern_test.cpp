@@ -19,13 +19,6 @@ BeamPattern Beam(BeamShape shape, double beamwidth_rad, bool side_lobes = false)
 
 double Sinc(double x) { return x == 0.0 ? 1.0 : std::sin(M_PI * x) / (M_PI * x); }
 
-TEST(BeamPatternTest, ParsesShapes) {
-  EXPECT_EQ(ParseBeamShape("gaussian"), BeamShape::kGaussian);
-  EXPECT_EQ(ParseBeamShape("Sinc"), BeamShape::kSinc);
-  EXPECT_FALSE(ParseBeamShape("").has_value());
-  EXPECT_FALSE(ParseBeamShape("cosine").has_value());
-}
-
 TEST(BeamPatternTest, ZeroOnAxisMinus3DbAtHalfBeamwidthAndSymmetric) {
   for (const BeamPattern& beam : {Beam(BeamShape::kGaussian, 1.5 * kDeg), Beam(BeamShape::kSinc, 1.5 * kDeg),
                                   Beam(BeamShape::kSinc, 40.0 * kDeg, true), Beam(BeamShape::kGaussian, 0.6)}) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "proto/proto_conversions.h"
 #include "render_server/scene/scene_builder.h"
@@ -13,8 +14,10 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-MultibeamParams DownLooking(uint32_t beams, double swath_rad) {
+MultibeamParams DownLooking(uint32_t beams, double swath_rad,
+                            std::optional<v1::MultibeamSpec::Spacing> spacing = std::nullopt) {
   v1::MultibeamSpec spec;
+  if (spacing) spec.set_spacing(*spacing);
   *spec.mutable_mount_body() = MakePoseProto(Eigen::Vector3d::Zero(), {0.0, -M_PI / 2, 0.0});
   spec.set_beam_count(beams);
   spec.set_swath_angle_rad(swath_rad);
@@ -85,11 +88,18 @@ TEST(MultibeamTest, SlopeOfTenDegreesIsRecovered) {
   EXPECT_NEAR(std::atan(b) / kDeg, 10.0, 0.3);
 }
 
+TEST(MultibeamTest, SpacingMapsEverySchemaValueAndRefusesOtherNumbers) {
+  EXPECT_EQ(IsEquidistantSpacing(v1::MultibeamSpec::equiangular), false);
+  EXPECT_EQ(IsEquidistantSpacing(v1::MultibeamSpec::equidistant), true);
+  EXPECT_FALSE(IsEquidistantSpacing(static_cast<v1::MultibeamSpec::Spacing>(2)).has_value());
+  EXPECT_FALSE(DownLooking(8, 1.0).equidistant);  // unset: equiangular
+  EXPECT_FALSE(DownLooking(8, 1.0, v1::MultibeamSpec::equiangular).equidistant);
+  EXPECT_TRUE(DownLooking(8, 1.0, v1::MultibeamSpec::equidistant).equidistant);
+}
+
 TEST(MultibeamTest, EquidistantBeamsAreEvenlySpacedOnAFlatSeabed) {
   const auto scene = BuildScene(testing::FlatScene(30.0));
-  v1::MultibeamSpec spec;
-  MultibeamParams params = DownLooking(64, 120.0 * kDeg);
-  params.equidistant = true;
+  const MultibeamParams params = DownLooking(64, 120.0 * kDeg, v1::MultibeamSpec::equidistant);
   const v1::MultibeamResult r = Ping(*scene, params, {200.0, 200.0, 5.0});
   const double step = r.beams(1).point_ned_m(1) - r.beams(0).point_ned_m(1);
   for (int i = 1; i < r.beams_size(); ++i) {

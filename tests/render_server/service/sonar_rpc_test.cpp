@@ -159,14 +159,22 @@ TEST_F(SonarRpcTest, BadMultibeamFieldsAreNamed) {
        grpc::StatusCode::RESOURCE_EXHAUSTED, "spec.beam_count"},
       {[](v1::MultibeamRequest* r) { r->mutable_spec()->set_rays_per_beam(100000); },
        grpc::StatusCode::RESOURCE_EXHAUSTED, "spec.rays_per_beam"},
-      {[](v1::MultibeamRequest* r) { r->mutable_spec()->set_spacing("random"); },
-       grpc::StatusCode::INVALID_ARGUMENT, "spec.spacing"},
+      // A number the schema does not name (proto3 enums keep unknown numbers).
+      {[](v1::MultibeamRequest* r) { r->mutable_spec()->set_spacing(static_cast<v1::MultibeamSpec::Spacing>(7)); },
+       grpc::StatusCode::INVALID_ARGUMENT, "spec.spacing must be equiangular or equidistant, got 7"},
+      {[](v1::MultibeamRequest* r) {
+         r->mutable_spec()->set_spacing(v1::MultibeamSpec::equidistant);
+         r->mutable_spec()->set_swath_angle_rad(3.05);
+       },
+       grpc::StatusCode::INVALID_ARGUMENT, "spec.swath_angle_rad must be < 3 rad for equidistant spacing"},
       {[](v1::MultibeamRequest* r) { r->mutable_spec()->set_swath_angle_rad(4.0); },
        grpc::StatusCode::INVALID_ARGUMENT, "spec.swath_angle_rad"},
       {[](v1::MultibeamRequest* r) { r->mutable_spec()->set_range_resolution_m(1e-7); },
        grpc::StatusCode::RESOURCE_EXHAUSTED, "spec.range_resolution_m"},
-      {[](v1::MultibeamRequest* r) { r->mutable_spec()->mutable_along_track()->set_shape("box"); },
-       grpc::StatusCode::INVALID_ARGUMENT, "spec.along_track.shape"},
+      {[](v1::MultibeamRequest* r) {
+         r->mutable_spec()->mutable_along_track()->set_shape(static_cast<v1::BeamPatternSpec::Shape>(2));
+       },
+       grpc::StatusCode::INVALID_ARGUMENT, "spec.along_track.shape must be gaussian or sinc, got 2"},
       {[](v1::MultibeamRequest* r) { r->mutable_spec()->clear_mount_body(); },
        grpc::StatusCode::INVALID_ARGUMENT, "spec.mount_body"},
   };
