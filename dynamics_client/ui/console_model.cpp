@@ -1,3 +1,7 @@
+// ConsoleModel keeps the interfaces' live values and states, queues updates and drives the
+// pieces that own one concept each: console_description (fields from the vehicle),
+// console_commands (the operator's commands), console_history (what a late browser gets),
+// console_log (the black box CSV), console_coverage and console_camera (sensor views).
 #include "dynamics_client/ui/console_model.h"
 
 #include <google/protobuf/util/json_util.h>
@@ -6,40 +10,33 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
-#include <deque>
-#include <fstream>
+#include <initializer_list>
 #include <map>
 #include <mutex>
-#include <optional>
-#include <sstream>
-#include <stdexcept>
+#include <utility>
 
 #include "bathyray/v1/console.pb.h"
-#include "dynamics_client/actuators/thruster.h"
 #include "dynamics_client/control/control_messages.h"
-#include "dynamics_client/control/setpoint_pilot.h"
-#include "dynamics_client/guidance/mission_controller.h"
 #include "dynamics_client/mission/fault_schedule.h"
 #include "dynamics_client/mission/operating_area.h"
-#include "dynamics_client/output/image_codec.h"
 #include "dynamics_client/output/side_scan_waterfall.h"
-#include "dynamics_client/ui/name_units.h"
+#include "dynamics_client/ui/console_camera.h"
+#include "dynamics_client/ui/console_commands.h"
+#include "dynamics_client/ui/console_coverage.h"
+#include "dynamics_client/ui/console_description.h"
+#include "dynamics_client/ui/console_history.h"
+#include "dynamics_client/ui/console_log.h"
 
 namespace bathyray {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr const char* kNavigationFields[] = {"x_m",     "y_m",     "z_m",     "roll_rad",
-                                             "pitch_rad", "yaw_rad", "u_mps",   "v_mps",
-                                             "w_mps",   "p_radps", "q_radps", "r_radps"};
 // Data is stale after this many periods, and at least kStaleMinS of simulation time (in
 // real time, rendered readings such as the DVL's arrive a few steps late).
 constexpr double kStalePeriods = 3.0;
 constexpr double kStaleMinS = 1.0;
 constexpr double kStateLogHoldoffS = 5.0;
-constexpr size_t kMaxTrackPoints = 20000;
-constexpr size_t kMaxCommentChars = 2000;
 
 double WallUnixS() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
@@ -54,24 +51,6 @@ std::string ToJson(const google::protobuf::Message& message) {
   return json;
 }
 
-std::string SensorType(const v1::SensorConfig& config) {
-  const google::protobuf::FieldDescriptor* field =
-      config.GetDescriptor()->FindFieldByNumber(static_cast<int>(config.spec_case()));
-  return field == nullptr ? std::string() : field->name();
-}
-
-bool IsRendered(const v1::SensorConfig& config) {
-  return config.has_echo_sounder() || config.has_side_scan() || config.has_multibeam() ||
-         config.has_camera();
-}
-
-v1::ConsoleField Field(const std::string& name, std::string_view unit) {
-  v1::ConsoleField field;
-  field.set_name(name);
-  field.set_unit(std::string(unit));
-  return field;
-}
-
 const char* StateName(v1::InterfaceState state) {
   switch (state) {
     case v1::INTERFACE_STATE_OK: return "ok";
@@ -81,20 +60,23 @@ const char* StateName(v1::InterfaceState state) {
   }
 }
 
-// CSV field: quoted, inner quotes doubled.
-std::string CsvQuoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += (c == '\n' || c == '\r') ? ' ' : c;
-  }
-  out += '"';
-  return out;
+// Replaces the interface's values (t_s, valid and the values in field order).
+void SetValues(double t_s, bool valid, std::initializer_list<double> values, v1::FieldValues* out) {
+  out->set_t_s(t_s);
+  out->set_valid(valid);
+  out->clear_values();
+  for (double v : values) out->add_values(v);
 }
 
 }  // namespace
 
 struct ConsoleModel::Impl {
+  Impl(const RunSetup& run, ConsoleModelOptions opts)
+      : options(std::move(opts)),
+        setup(run),
+        faults(run.scenario.faults(), FaultTargets(run)),
+        history(options.history_states, options.history_waterfall_rows) {}
+
   ConsoleModelOptions options;
   RunSetup setup;
   BathymetryMap map;
@@ -103,14 +85,12 @@ struct ConsoleModel::Impl {
   mutable std::mutex mu;
   std::condition_variable cv;
 
-  // Description.
   v1::ConsoleDescription description;
   bool started = false;
   bool finished = false;
-  const VehicleModel* model = nullptr;
   const std::atomic<bool>* stop = nullptr;
-  std::vector<std::string> thruster_names, fin_names;
 
+  // One per interface of the description, in its order.
   struct Slot {
     v1::ConsoleInterface* info = nullptr;  // into description.interfaces
     v1::FieldValues values;
@@ -123,18 +103,10 @@ struct ConsoleModel::Impl {
     uint64_t frames = 0, late = 0, failed = 0;
     v1::InterfaceState logged_state = v1::INTERFACE_STATE_OFF;
     double logged_t_s = -1e9;
-    // Side-scan waterfall.
-    bool side_scan = false;
-    bool camera = false;
     LiveWaterfallRows waterfall_levels;
-    std::deque<std::vector<uint8_t>> waterfall_rows;  // history
-    std::deque<double> waterfall_t_s;
-    std::optional<v1::CameraImage> last_camera;  // history
-    v1::WaterfallRows pending_rows;
+    v1::WaterfallRows pending_rows;  // not yet queued
+    SwathCoverage coverage;
     Clock::time_point last_camera_wall{};
-    bool have_coverage = false;
-    double coverage_t_s = 0.0;
-    v1::PolygonVertex coverage_port, coverage_starboard;
   };
   std::vector<Slot> slots;
   std::map<std::string, size_t> slot_index;
@@ -164,33 +136,15 @@ struct ConsoleModel::Impl {
   int faults_active = 0;
   std::string faults_detail;
 
-  // Commands (received under mu; applied by the run thread).
-  enum class Drive { kMission, kHold, kActuators, kAutopilot } drive = Drive::kMission;
-  bool aborted = false;
-  bool paused = false;
-  uint32_t pending_command_id = 0;  // received, not yet applied
-  uint32_t applied_command_id = 0;
-  bool pending_take = false;
-  v1::ActuatorSetpoint pending_actuators;
-  bool have_pending_actuators = false;
-  v1::AutopilotSetpoint autopilot;
-  bool have_pending_autopilot = false;
-  v1::AutopilotSetpoint last_logged_autopilot;
-  v1::ActuatorSetpoint last_logged_actuators;
-  // Run-thread state.
-  ActuatorCommands held;
-  std::optional<SetpointPilot> pilot;
-  Clock::duration paused_wall{};
+  ConsoleCommands commands;
+  Clock::duration paused_wall{};  // run thread
 
-  // Queued and history.
+  // Queued (sent and kept by TakeUpdates).
   std::vector<v1::ConsoleUpdate> pending;
   bool description_dirty = false;
-  std::vector<v1::TrackPoint> track;
-  std::vector<v1::CoverageSegment> coverage;
-  std::vector<v1::LogEntry> log;
-  std::deque<v1::ConsoleState> states;
   Clock::time_point next_state_wall{};
-  std::ofstream log_file;
+  ConsoleHistory history;
+  ConsoleLogFile log_file;
 
   // --- mu held below ---
 
@@ -202,6 +156,7 @@ struct ConsoleModel::Impl {
     info->set_sensor_type(type);
     info->set_rate_hz(rate_hz);
     slot_index[name] = slots.size();
+    history.AddInterface(name);
     Slot& slot = slots.emplace_back();
     slot.info = info;  // RepeatedPtrField elements never move
     slot.values.set_interface(name);
@@ -209,31 +164,30 @@ struct ConsoleModel::Impl {
     return slot;
   }
 
+  Slot* FindSlot(const std::string& name) {
+    const auto it = slot_index.find(name);
+    return it == slot_index.end() ? nullptr : &slots[it->second];
+  }
+
   void Log(const std::string& kind, const std::string& message, uint32_t comment_on = 0) {
     v1::ConsoleUpdate update;
     v1::LogEntry* entry = update.mutable_log();
-    entry->set_id(static_cast<uint32_t>(log.size() + 1 + CountPendingLogs()));
+    entry->set_id(static_cast<uint32_t>(LogSize() + 1));
     entry->set_t_s(t_s);
     entry->set_wall_unix_s(WallUnixS());
     entry->set_kind(kind);
     entry->set_message(message);
     entry->set_comment_on(comment_on);
-    if (log_file.is_open()) {
-      char head[96];
-      std::snprintf(head, sizeof(head), "%.3f,%.3f,%u,", entry->t_s(), entry->wall_unix_s(),
-                    entry->id());
-      log_file << head << kind << ',' << comment_on << ',' << CsvQuoted(message) << '\n';
-      log_file.flush();
-    }
+    log_file.Append(*entry);
     pending.push_back(std::move(update));
   }
 
-  size_t CountPendingLogs() const {
-    return static_cast<size_t>(std::count_if(pending.begin(), pending.end(),
+  // Entries kept and queued.
+  size_t LogSize() const {
+    return history.log().size() +
+           static_cast<size_t>(std::count_if(pending.begin(), pending.end(),
                                              [](const v1::ConsoleUpdate& u) { return u.has_log(); }));
   }
-
-  bool LogEntryExists(uint32_t id) const { return id >= 1 && id <= log.size() + CountPendingLogs(); }
 
   // Sets an interface's state; logs changes into or out of WARNING/ERROR.
   // No allocation when nothing changed (it runs every step).
@@ -276,12 +230,9 @@ struct ConsoleModel::Impl {
   v1::ConsoleState BuildState() {
     v1::ConsoleState state;
     state.set_t_s(t_s);
-    state.set_paused(paused);
+    state.set_paused(commands.paused());
     state.set_finished(finished);
-    state.set_driver(aborted ? "failsafe"
-                     : drive != Drive::kMission ? "console"
-                     : options.control_port ? "controller"
-                                            : "mission");
+    state.set_driver(commands.driver(options.control_port));
     if (have_truth) *state.mutable_state() = truth;
     for (Slot& slot : slots) {
       if (slot.internal && slot.state != v1::INTERFACE_STATE_OFF && slot.period_s > 0.0 &&
@@ -303,7 +254,7 @@ struct ConsoleModel::Impl {
       vehicle->set_name(other.name);
       *vehicle->mutable_state() = other.truth;
     }
-    state.set_last_command_id(applied_command_id);
+    state.set_last_command_id(commands.applied_command_id());
     state.set_coverage_m2(coverage_m2);
     state.set_distance_m(distance_m);
     return state;
@@ -311,24 +262,21 @@ struct ConsoleModel::Impl {
 
   void MissionValues() {
     Slot& slot = slots[mission];
-    slot.values.set_t_s(t_s);
-    slot.values.set_valid(true);
-    slot.values.clear_values();
-    slot.values.add_values(distance_m);
-    slot.values.add_values(coverage_m2);
-    slot.values.add_values(std::max(0.0, description.vehicle().duration_s() - t_s));
+    SetValues(t_s, true,
+              {distance_m, coverage_m2, std::max(0.0, description.vehicle().duration_s() - t_s)},
+              &slot.values);
     v1::InterfaceState state = v1::INTERFACE_STATE_OK;
     std::string_view detail = finished ? "finished" : "mission";
-    if (aborted) {
+    if (commands.aborted()) {
       state = v1::INTERFACE_STATE_ERROR;
       detail = "aborted: failsafe";
     } else if (area_broken) {
       state = v1::INTERFACE_STATE_ERROR;
       detail = area_detail;  // "outside the operating areas: NAMES"
-    } else if (paused) {
+    } else if (commands.paused()) {
       state = v1::INTERFACE_STATE_WARNING;
       detail = "paused";
-    } else if (drive != Drive::kMission) {
+    } else if (commands.operator_driving()) {
       state = v1::INTERFACE_STATE_WARNING;
       detail = "operator driving";
     } else if (options.control_port && !finished) {
@@ -337,49 +285,18 @@ struct ConsoleModel::Impl {
     SetState(slot, state, detail);
   }
 
-  // Run thread, mu held: swath edges of one side-scan ping.
+  // Run thread: swath edges of one side-scan ping.
   void AddCoverage(Slot& slot, double ping_t_s, const v1::SideScanResult& ping) {
     if (!have_truth) return;
-    const double range_m = ping.sample_spacing_m() * std::max(ping.port_size(), ping.starboard_size());
-    const double seabed_m = map.DepthAt(truth.x_m(), truth.y_m());
-    const double altitude_m = seabed_m - truth.z_m();
-    if (!(altitude_m > 0.0) || !(range_m > altitude_m)) {
-      slot.have_coverage = false;
+    v1::ConsoleUpdate update;
+    if (!slot.coverage.AddPing(ping_t_s, slot.period_s, ping, truth, map, &coverage_m2,
+                               update.mutable_coverage())) {
       return;
     }
-    const double half_m = std::sqrt(range_m * range_m - altitude_m * altitude_m);
-    const double yaw = truth.yaw_rad();
-    v1::PolygonVertex port, starboard;
-    // Port is body -y: heading - 90 degrees.
-    port.set_north_m(truth.x_m() + half_m * std::sin(yaw));
-    port.set_east_m(truth.y_m() - half_m * std::cos(yaw));
-    starboard.set_north_m(truth.x_m() - half_m * std::sin(yaw));
-    starboard.set_east_m(truth.y_m() + half_m * std::cos(yaw));
-    if (slot.have_coverage && ping_t_s - slot.coverage_t_s <= 2.5 * slot.period_s + 1e-9) {
-      // Shoelace area of the quadrilateral port0, starboard0, starboard1, port1.
-      const v1::PolygonVertex* q[4] = {&slot.coverage_port, &slot.coverage_starboard, &starboard,
-                                       &port};
-      double twice = 0.0;
-      for (int i = 0; i < 4; ++i) {
-        const v1::PolygonVertex& a = *q[i];
-        const v1::PolygonVertex& b = *q[(i + 1) % 4];
-        twice += a.north_m() * b.east_m() - b.north_m() * a.east_m();
-      }
-      coverage_m2 += 0.5 * std::abs(twice);
-    }
-    slot.have_coverage = true;
-    slot.coverage_t_s = ping_t_s;
-    slot.coverage_port = port;
-    slot.coverage_starboard = starboard;
-    v1::ConsoleUpdate update;
-    v1::CoverageSegment* segment = update.mutable_coverage();
-    segment->set_t_s(ping_t_s);
-    *segment->mutable_port() = port;
-    *segment->mutable_starboard() = starboard;
     pending.push_back(std::move(update));
   }
 
-  // Run thread, mu held: one waterfall row (output/side_scan_waterfall.h).
+  // Run thread: one waterfall row (output/side_scan_waterfall.h).
   void AddWaterfallRow(Slot& slot, double ping_t_s, const v1::SideScanResult& ping) {
     const std::span<const uint8_t> row = slot.waterfall_levels.AddPing(
         {ping.port().data(), static_cast<size_t>(ping.port_size())},
@@ -396,27 +313,6 @@ struct ConsoleModel::Impl {
     slot.pending_rows.mutable_rows()->append(reinterpret_cast<const char*>(row.data()), row.size());
   }
 
-  // TakeUpdates: rows sent become history.
-  void KeepWaterfall(const v1::WaterfallRows& rows) {
-    const auto it = slot_index.find(rows.sensor());
-    if (it == slot_index.end()) return;
-    Slot& slot = slots[it->second];
-    const size_t width = 2 * static_cast<size_t>(rows.samples());
-    if (!slot.waterfall_rows.empty() && slot.waterfall_rows.back().size() != width) {
-      slot.waterfall_rows.clear();
-      slot.waterfall_t_s.clear();
-    }
-    for (int r = 0; r < rows.t_s_size(); ++r) {
-      const char* bytes = rows.rows().data() + static_cast<size_t>(r) * width;
-      slot.waterfall_rows.emplace_back(bytes, bytes + width);
-      slot.waterfall_t_s.push_back(rows.t_s(r));
-    }
-    while (slot.waterfall_rows.size() > options.history_waterfall_rows) {
-      slot.waterfall_rows.pop_front();
-      slot.waterfall_t_s.pop_front();
-    }
-  }
-
   void FlushWaterfall(Slot& slot) {
     if (slot.pending_rows.t_s_size() == 0) return;
     v1::ConsoleUpdate update;
@@ -425,55 +321,105 @@ struct ConsoleModel::Impl {
     pending.push_back(std::move(update));
   }
 
-  // Run thread, mu NOT held: the camera frame as a small JPEG (empty when undecodable).
-  std::string CameraJpeg(const v1::CameraResult& camera, int* width, int* height) const {
-    Rgb8Image rgb;
-    const uint64_t pixels = uint64_t{camera.width_px()} * camera.height_px();
-    if (camera.encoding() == v1::IMAGE_ENCODING_RAW) {
-      if (camera.image().size() != pixels * 3) return {};
-      rgb.width = camera.width_px();
-      rgb.height = camera.height_px();
-      rgb.rgb.assign(camera.image().begin(), camera.image().end());
-    } else {
-      try {
-        rgb = DecodeToRgb8({reinterpret_cast<const uint8_t*>(camera.image().data()),
-                            camera.image().size()},
-                           pixels);
-      } catch (const std::exception&) {
-        return {};  // undecodable, or larger than the camera's spec
+  // Run thread: the step's true state into navigation, track and distance.
+  void NavigationValues(double step_t_s, const VehicleState& state) {
+    const double last_north = truth.x_m(), last_east = truth.y_m(), last_down = truth.z_m();
+    FillTrueState(step_t_s, state, &truth);
+    if (have_truth) {
+      distance_m += std::sqrt((truth.x_m() - last_north) * (truth.x_m() - last_north) +
+                              (truth.y_m() - last_east) * (truth.y_m() - last_east) +
+                              (truth.z_m() - last_down) * (truth.z_m() - last_down));
+    }
+    have_truth = true;
+    Slot& nav = slots[navigation];
+    SetValues(step_t_s, true,
+              {truth.x_m(), truth.y_m(), truth.z_m(), truth.roll_rad(), truth.pitch_rad(),
+               truth.yaw_rad()},
+              &nav.values);
+    for (double v : truth.nu_b()) nav.values.add_values(v);
+    nav.last_t_s = step_t_s;
+    SetState(nav, v1::INTERFACE_STATE_OK, "");
+    MaybeTrackPoint(truth, "", &next_track_s);
+  }
+
+  // Run thread: the commands applied, per actuator kind.
+  void ActuatorValues(double step_t_s, const ConsoleCommands::Step& step,
+                      const ActuatorCommands& applied) {
+    const bool operator_driving = step.drive != ConsoleCommands::Drive::kMission;
+    for (auto [index, values] : {std::pair{thrusters, &applied.thruster},
+                                 std::pair{fins, &applied.fin_angle_rad}}) {
+      Slot& slot = slots[index];
+      slot.values.set_t_s(step_t_s);
+      slot.values.set_valid(true);
+      slot.values.clear_values();
+      for (double v : *values) slot.values.add_values(v);
+      slot.last_t_s = step_t_s;
+      SetState(slot,
+               step.aborted ? v1::INTERFACE_STATE_ERROR
+               : operator_driving ? v1::INTERFACE_STATE_WARNING
+                                  : v1::INTERFACE_STATE_OK,
+               step.aborted ? "failsafe" : operator_driving ? "operator driving" : "");
+    }
+  }
+
+  // Run thread: logs leaving and re-entering the operating areas.
+  void CheckOperatingAreas() {
+    const bool broken =
+        BreaksOperatingAreas(setup.scenario.areas(), truth.x_m(), truth.y_m(), &area_which);
+    if (broken != area_broken) {
+      area_detail = "outside the operating areas: " + area_which;
+      Log("event", broken ? "vehicle " + area_detail : "vehicle back inside the operating areas");
+    }
+    area_broken = broken;
+  }
+
+  // Run thread: faults of this vehicle (and render server loss) into the faults interface.
+  void FaultValues(double step_t_s) {
+    if (!faults.empty()) {
+      faults.Step(step_t_s, &transitions);
+      for (const FaultTransition& transition : transitions) {
+        const ResolvedFault& fault = faults.faults()[transition.fault_index];
+        Log("event", std::string(transition.started ? "fault started: " : "fault ended: ") +
+                         fault.description);
       }
     }
-    if (rgb.width == 0 || rgb.height == 0) return {};
-    if (rgb.width > static_cast<uint32_t>(options.camera_max_width_px)) {
-      // OpenCV's resize with a scale factor: each side rounded half to even.
-      const double scale = static_cast<double>(options.camera_max_width_px) / rgb.width;
-      const auto side = [scale](uint32_t n) {
-        return static_cast<uint32_t>(std::max(1.0, std::nearbyint(n * scale)));
-      };
-      rgb = DownscaleArea(rgb, side(rgb.width), side(rgb.height));
+    if (!transitions.empty() || !faults_counted) {
+      faults_counted = true;
+      faults_active = 0;
+      faults_detail.clear();
+      for (size_t i = 0; i < faults.faults().size(); ++i) {
+        const ResolvedFault& fault = faults.faults()[i];
+        if ((fault.kind == FaultKind::kRenderServerLoss || fault.vehicle_index == 0) &&
+            faults.IsActive(i, step_t_s)) {
+          ++faults_active;
+          if (!faults_detail.empty()) faults_detail += "; ";
+          faults_detail += fault.description;
+        }
+      }
     }
-    const std::vector<uint8_t> jpeg = EncodeJpeg(rgb, 75);
-    *width = static_cast<int>(rgb.width);
-    *height = static_cast<int>(rgb.height);
-    return std::string(jpeg.begin(), jpeg.end());
+    Slot& slot = slots[faults_slot];
+    SetValues(step_t_s, true, {static_cast<double>(faults_active)}, &slot.values);
+    SetState(slot, faults_active > 0 ? v1::INTERFACE_STATE_ERROR : v1::INTERFACE_STATE_OK,
+             faults_detail);
+  }
+
+  // TakeUpdates: a state every 1/state_rate_hz of wall time (or at once after a command).
+  void MaybeQueueState() {
+    const Clock::time_point now = Clock::now();
+    if (!started || now < next_state_wall) return;
+    next_state_wall = now + std::chrono::duration_cast<Clock::duration>(
+                                std::chrono::duration<double>(1.0 / options.state_rate_hz));
+    v1::ConsoleUpdate update;
+    *update.mutable_state() = BuildState();
+    pending.push_back(std::move(update));
   }
 };
 
 ConsoleModel::ConsoleModel(const RunSetup& setup, BathymetryMap map, ConsoleModelOptions options)
-    : impl_(std::make_unique<Impl>()) {
+    : impl_(std::make_unique<Impl>(setup, options)) {
   Impl& d = *impl_;
-  d.options = options;
-  d.setup = setup;
-  d.faults = FaultSchedule(setup.scenario.faults(), FaultTargets(setup));
   bathymetry_png_ = BathymetryPng(map);
-  v1::ConsoleMap* console_map = d.description.mutable_map();
-  console_map->set_north_min_m(map.north_min_m);
-  console_map->set_north_max_m(map.north_max_m);
-  console_map->set_east_min_m(map.east_min_m);
-  console_map->set_east_max_m(map.east_max_m);
-  console_map->set_depth_min_m(map.depth_min_m);
-  console_map->set_depth_max_m(map.depth_max_m);
-  *console_map->mutable_areas() = setup.scenario.areas();
+  DescribeMap(map, setup.scenario, d.description.mutable_map());
   d.map = std::move(map);
   d.description.set_control_port(options.control_port);
   for (size_t i = 1; i < setup.vehicles.size(); ++i) {
@@ -482,11 +428,7 @@ ConsoleModel::ConsoleModel(const RunSetup& setup, BathymetryMap map, ConsoleMode
   }
   const v1::Pacing& pacing = setup.scenario.pacing();
   d.description.set_speedup(pacing.speedup() > 0.0 ? pacing.speedup() : 1.0);
-  if (!options.log_csv_path.empty()) {
-    d.log_file.open(options.log_csv_path);
-    if (!d.log_file) throw std::runtime_error(options.log_csv_path + ": cannot write");
-    d.log_file << "t_s,wall_unix_s,id,kind,comment_on,message\n";
-  }
+  if (!options.log_csv_path.empty()) d.log_file = ConsoleLogFile(options.log_csv_path);
 }
 
 ConsoleModel::~ConsoleModel() = default;
@@ -494,7 +436,6 @@ ConsoleModel::~ConsoleModel() = default;
 void ConsoleModel::Start(const ControlVehicleInfo& info) {
   Impl& d = *impl_;
   std::lock_guard lock(d.mu);
-  d.model = info.model;
   d.stop = info.stop;
   FillHello(info, d.description.mutable_vehicle());
   d.description.mutable_vehicle()->set_mode(d.setup.scenario.pacing().mode() == v1::Pacing::REAL_TIME
@@ -502,82 +443,35 @@ void ConsoleModel::Start(const ControlVehicleInfo& info) {
                                                 : "offline");
   d.description.clear_interfaces();
   d.slots.clear();
+  d.history.ClearInterfaces();
   d.slots.reserve(info.sensors.size() + 5);
-  Impl::Slot& nav = d.AddSlot("navigation", "navigation", "", 1.0 / info.step_s);
-  for (const char* name : kNavigationFields) *nav.info->add_fields() = Field(name, UnitOfName(name));
+  AddNavigationFields(d.AddSlot("navigation", "navigation", "", 1.0 / info.step_s).info);
   d.navigation = 0;
   const VehicleSetup& vehicle = d.setup.vehicles.front();
   for (const std::string& name : info.sensors) {
     const auto config = std::find_if(vehicle.sensors.begin(), vehicle.sensors.end(),
                                      [&](const v1::SensorConfig& c) { return c.name() == name; });
-    const bool rendered = config != vehicle.sensors.end() && IsRendered(*config);
-    Impl::Slot& slot =
-        d.AddSlot(name, rendered ? "rendered_sensor" : "internal_sensor",
-                  config == vehicle.sensors.end() ? std::string() : SensorType(*config),
-                  config == vehicle.sensors.end() ? 0.0 : config->rate_hz());
+    const bool known = config != vehicle.sensors.end();
+    const bool rendered = known && IsRenderedSensor(*config);
+    Impl::Slot& slot = d.AddSlot(name, rendered ? "rendered_sensor" : "internal_sensor",
+                                 known ? SensorTypeName(*config) : std::string(),
+                                 known ? config->rate_hz() : 0.0);
     slot.rendered = rendered;
     slot.internal = !rendered;
-    if (rendered) {
-      slot.side_scan = config->has_side_scan();
-      slot.camera = config->has_camera();
-      for (const char* field : {"frames", "late", "failed"}) *slot.info->add_fields() = Field(field, "");
-    }
+    if (rendered) AddRenderedSensorFields(slot.info);
   }
-  Impl::Slot& thrusters = d.AddSlot("thrusters", "thrusters", "", 1.0 / info.step_s);
+  AddThrusterFields(*info.model, d.AddSlot("thrusters", "thrusters", "", 1.0 / info.step_s).info);
   d.thrusters = d.slots.size() - 1;
-  for (const ThrusterModel& thruster : info.model->thrusters) {
-    v1::ConsoleField field = Field(thruster.name, ThrusterCommandUnit(thruster));
-    if (thruster.max_rpm > 0.0 && field.unit() == "rpm") {
-      field.set_has_range(true);
-      field.set_min(-thruster.max_rpm);
-      field.set_max(thruster.max_rpm);
-    }
-    *thrusters.info->add_fields() = field;
-    d.thruster_names.push_back(thruster.name);
-  }
-  Impl::Slot& fins = d.AddSlot("fins", "fins", "", 1.0 / info.step_s);
+  AddFinFields(*info.model, d.AddSlot("fins", "fins", "", 1.0 / info.step_s).info);
   d.fins = d.slots.size() - 1;
-  for (const FinModel& fin : info.model->fins) {
-    v1::ConsoleField field = Field(fin.name, "rad");
-    if (fin.max_angle_rad > 0.0) {
-      field.set_has_range(true);
-      field.set_min(-fin.max_angle_rad);
-      field.set_max(fin.max_angle_rad);
-    }
-    *fins.info->add_fields() = field;
-    d.fin_names.push_back(fin.name);
-  }
-  Impl::Slot& mission = d.AddSlot("mission", "mission", "", 0.0);
+  AddMissionFields(d.AddSlot("mission", "mission", "", 0.0).info);
   d.mission = d.slots.size() - 1;
-  for (const char* field : {"distance_m", "coverage_m2", "remaining_s"}) {
-    *mission.info->add_fields() = Field(field, UnitOfName(field));
-  }
-  Impl::Slot& faults = d.AddSlot("faults", "faults", "", 0.0);
+  AddFaultFields(d.AddSlot("faults", "faults", "", 0.0).info);
   d.faults_slot = d.slots.size() - 1;
-  *faults.info->add_fields() = Field("active", "");
-  // The planned path: the mission's waypoints from the start position.
-  v1::ConsoleMap* console_map = d.description.mutable_map();
-  console_map->clear_planned_path();
-  const v1::Vector3& start = vehicle.initial_pose_ned.position_m();
-  v1::PolygonVertex* first = console_map->add_planned_path();
-  first->set_north_m(start.x());
-  first->set_east_m(start.y());
-  if (vehicle.mission) {
-    try {
-      const MissionController controller(*vehicle.mission, *info.model, "mission",
-                                         info.water_density_kgpm3);
-      for (const MissionWaypoint& waypoint : controller.waypoints()) {
-        v1::PolygonVertex* vertex = console_map->add_planned_path();
-        vertex->set_north_m(waypoint.north_m);
-        vertex->set_east_m(waypoint.east_m);
-      }
-    } catch (const std::exception& e) {
-      d.Log("event", std::string("planned path unavailable: ") + e.what());
-    }
-  }
-  d.held.thruster.assign(info.model->thrusters.size(), 0.0);
-  d.held.fin_angle_rad.assign(info.model->fins.size(), 0.0);
-  d.pilot.emplace(*info.model, info.water_density_kgpm3);
+  const std::string no_path =
+      DescribePlannedPath(vehicle, info, d.description.mutable_map());
+  if (!no_path.empty()) d.Log("event", "planned path unavailable: " + no_path);
+  d.commands.Start(*info.model, info.water_density_kgpm3);
   d.started = true;
   d.BumpDescription();
   d.Log("event", "run started: " + info.scenario + ", vehicle " + info.vehicle + ", " +
@@ -588,78 +482,69 @@ void ConsoleModel::OnReading(const std::string& sensor, std::string_view csv_hea
                              std::span<const double> row, bool valid) {
   Impl& d = *impl_;
   std::lock_guard lock(d.mu);
-  const auto it = d.slot_index.find(sensor);
-  if (it == d.slot_index.end()) return;
-  Impl::Slot& slot = d.slots[it->second];
-  if (slot.info->fields_size() == 0) {
-    const std::vector<std::string> columns = SplitCsvColumns(csv_header);
-    for (size_t i = 2; i < columns.size(); ++i) {
-      *slot.info->add_fields() = Field(columns[i], UnitOfName(columns[i]));
-    }
+  Impl::Slot* slot = d.FindSlot(sensor);
+  if (slot == nullptr) return;
+  if (slot->info->fields_size() == 0) {
+    AddReadingFields(csv_header, slot->info);
     d.BumpDescription();
   }
   const double reading_t_s = row.empty() ? d.t_s : row[0];
-  slot.last_t_s = reading_t_s;
-  slot.values.set_t_s(reading_t_s);
-  slot.values.set_valid(valid);
-  slot.values.clear_values();
-  for (size_t i = 2; i < row.size(); ++i) slot.values.add_values(row[i]);
-  d.SetState(slot, valid ? v1::INTERFACE_STATE_OK : v1::INTERFACE_STATE_WARNING,
+  slot->last_t_s = reading_t_s;
+  slot->values.set_t_s(reading_t_s);
+  slot->values.set_valid(valid);
+  slot->values.clear_values();
+  for (size_t i = 2; i < row.size(); ++i) slot->values.add_values(row[i]);
+  d.SetState(*slot, valid ? v1::INTERFACE_STATE_OK : v1::INTERFACE_STATE_WARNING,
              valid ? "" : "invalid reading");
 }
 
 void ConsoleModel::OnFrame(const std::string& sensor, double t_s, uint64_t /*sequence*/, bool late,
                            const v1::RenderResult& result) {
   Impl& d = *impl_;
-  std::string jpeg;
-  int width = 0, height = 0;
   {
     std::lock_guard lock(d.mu);
-    const auto it = d.slot_index.find(sensor);
-    if (it == d.slot_index.end()) return;
-    Impl::Slot& slot = d.slots[it->second];
-    ++slot.frames;
-    if (late) ++slot.late;
-    slot.last_t_s = t_s;
-    slot.values.set_t_s(t_s);
-    slot.values.set_valid(result.status_code() == 0);
-    slot.values.clear_values();
-    slot.values.add_values(static_cast<double>(slot.frames));
-    slot.values.add_values(static_cast<double>(slot.late));
-    if (result.status_code() != 0) {
-      ++slot.failed;
-      slot.values.add_values(static_cast<double>(slot.failed));
-      d.SetState(slot, v1::INTERFACE_STATE_ERROR,
+    Impl::Slot* slot = d.FindSlot(sensor);
+    if (slot == nullptr) return;
+    ++slot->frames;
+    if (late) ++slot->late;
+    const bool ok = result.status_code() == 0;
+    if (!ok) ++slot->failed;
+    slot->last_t_s = t_s;
+    SetValues(t_s, ok,
+              {static_cast<double>(slot->frames), static_cast<double>(slot->late),
+               static_cast<double>(slot->failed)},
+              &slot->values);
+    if (!ok) {
+      d.SetState(*slot, v1::INTERFACE_STATE_ERROR,
                  "frame failed (" + std::to_string(result.status_code()) + "): " +
                      result.status_message());
       return;
     }
-    slot.values.add_values(static_cast<double>(slot.failed));
-    d.SetState(slot, late ? v1::INTERFACE_STATE_WARNING : v1::INTERFACE_STATE_OK,
+    d.SetState(*slot, late ? v1::INTERFACE_STATE_WARNING : v1::INTERFACE_STATE_OK,
                late ? "late frame" : "");
     if (result.has_side_scan()) {
-      d.AddWaterfallRow(slot, t_s, result.side_scan());
-      d.AddCoverage(slot, t_s, result.side_scan());
+      d.AddWaterfallRow(*slot, t_s, result.side_scan());
+      d.AddCoverage(*slot, t_s, result.side_scan());
       return;
     }
     if (!result.has_camera()) return;
     const Clock::time_point now = Clock::now();
-    if (now - slot.last_camera_wall <
+    if (now - slot->last_camera_wall <
         std::chrono::duration<double>(d.options.camera_period_wall_s)) {
       return;
     }
-    slot.last_camera_wall = now;
+    slot->last_camera_wall = now;
   }
-  jpeg = d.CameraJpeg(result.camera(), &width, &height);
-  if (jpeg.empty()) return;
+  CameraPreview preview = MakeCameraPreview(result.camera(), d.options.camera_max_width_px);
+  if (preview.jpeg.empty()) return;
   std::lock_guard lock(d.mu);
   v1::ConsoleUpdate update;
   v1::CameraImage* image = update.mutable_camera();
   image->set_sensor(sensor);
   image->set_t_s(t_s);
-  image->set_width_px(static_cast<uint32_t>(width));
-  image->set_height_px(static_cast<uint32_t>(height));
-  image->set_jpeg(std::move(jpeg));
+  image->set_width_px(preview.width_px);
+  image->set_height_px(preview.height_px);
+  image->set_jpeg(std::move(preview.jpeg));
   // Only the newest frame of a camera waits to be sent.
   std::erase_if(d.pending, [&](const v1::ConsoleUpdate& u) {
     return u.has_camera() && u.camera().sensor() == sensor;
@@ -671,9 +556,9 @@ void ConsoleModel::BeforeCommands(double t_s, uint64_t /*step*/) {
   Impl& d = *impl_;
   std::unique_lock lock(d.mu);
   d.t_s = t_s;
-  if (!d.paused) return;
+  if (!d.commands.paused()) return;
   const Clock::time_point start = Clock::now();
-  while (d.paused && !(d.stop != nullptr && d.stop->load())) {
+  while (d.commands.paused() && !(d.stop != nullptr && d.stop->load())) {
     d.cv.wait_for(lock, std::chrono::milliseconds(50));
   }
   d.paused_wall += Clock::now() - start;
@@ -689,134 +574,21 @@ void ConsoleModel::ApplyCommands(double t_s, double dt_s, const VehicleState& st
   Impl& d = *impl_;
   std::unique_lock lock(d.mu);
   d.t_s = t_s;
-  // Commands received since the last step.
-  std::optional<v1::AutopilotSetpoint> autopilot;
-  if (d.pending_take) {
-    d.held.thruster = commands->thruster;
-    d.held.fin_angle_rad = commands->fin_angle_rad;
-    d.pending_take = false;
-  }
-  if (d.have_pending_actuators) {
-    for (const auto& [name, value] : d.pending_actuators.thruster_command()) {
-      const size_t i = static_cast<size_t>(
-          std::find(d.thruster_names.begin(), d.thruster_names.end(), name) - d.thruster_names.begin());
-      d.held.thruster[i] = value;
-    }
-    for (const auto& [name, value] : d.pending_actuators.fin_angle_rad()) {
-      const size_t i = static_cast<size_t>(
-          std::find(d.fin_names.begin(), d.fin_names.end(), name) - d.fin_names.begin());
-      d.held.fin_angle_rad[i] = value;
-    }
-    d.have_pending_actuators = false;
-  }
-  if (d.have_pending_autopilot) {
-    autopilot = d.autopilot;
-    d.have_pending_autopilot = false;
-  }
-  if (d.applied_command_id != d.pending_command_id) {
-    d.applied_command_id = d.pending_command_id;
-    d.next_state_wall = {};  // browsers see the command applied at once
-  }
-  const Impl::Drive drive = d.drive;
-  const bool aborted = d.aborted;
+  const ConsoleCommands::Step step = d.commands.TakeReceived(*commands);
+  if (step.newly_applied) d.next_state_wall = {};  // browsers see the command applied at once
   lock.unlock();
 
-  if (drive == Impl::Drive::kMission && d.pilot->active()) d.pilot->Reset();
-  if (autopilot) {
-    const std::string error = d.pilot->Set(*autopilot, state);
-    if (!error.empty()) {
-      lock.lock();
-      d.Log("event", "autopilot refused: " + error);
-      d.drive = Impl::Drive::kHold;
-      lock.unlock();
-    }
-  }
-  if (aborted) {
-    std::fill(commands->thruster.begin(), commands->thruster.end(), 0.0);
-    std::fill(commands->fin_angle_rad.begin(), commands->fin_angle_rad.end(), 0.0);
-    commands->body_velocity_B.setZero();
-  } else if (drive == Impl::Drive::kAutopilot && d.pilot->active()) {
-    d.pilot->Update(t_s, dt_s, state, commands);
-  } else if (drive != Impl::Drive::kMission) {
-    commands->thruster = d.held.thruster;
-    commands->fin_angle_rad = d.held.fin_angle_rad;
-  }
+  const std::string refused = d.commands.Steer(step, t_s, dt_s, state, commands);
 
   lock.lock();
-  // Navigation, track, distance.
-  const double last_north = d.truth.x_m(), last_east = d.truth.y_m(), last_down = d.truth.z_m();
-  FillTrueState(t_s, state, &d.truth);
-  if (d.have_truth) {
-    d.distance_m += std::sqrt((d.truth.x_m() - last_north) * (d.truth.x_m() - last_north) +
-                              (d.truth.y_m() - last_east) * (d.truth.y_m() - last_east) +
-                              (d.truth.z_m() - last_down) * (d.truth.z_m() - last_down));
+  if (!refused.empty()) {
+    d.Log("event", "autopilot refused: " + refused);
+    d.commands.RefuseAutopilot();
   }
-  d.have_truth = true;
-  Impl::Slot& nav = d.slots[d.navigation];
-  nav.values.set_t_s(t_s);
-  nav.values.set_valid(true);
-  nav.values.clear_values();
-  for (double v : {d.truth.x_m(), d.truth.y_m(), d.truth.z_m(), d.truth.roll_rad(),
-                   d.truth.pitch_rad(), d.truth.yaw_rad()}) {
-    nav.values.add_values(v);
-  }
-  for (double v : d.truth.nu_b()) nav.values.add_values(v);
-  nav.last_t_s = t_s;
-  d.SetState(nav, v1::INTERFACE_STATE_OK, "");
-  d.MaybeTrackPoint(d.truth, "", &d.next_track_s);
-  // Actuators.
-  for (auto [slot_index, values] : {std::pair{d.thrusters, &commands->thruster},
-                                    std::pair{d.fins, &commands->fin_angle_rad}}) {
-    Impl::Slot& slot = d.slots[slot_index];
-    slot.values.set_t_s(t_s);
-    slot.values.set_valid(true);
-    slot.values.clear_values();
-    for (double v : *values) slot.values.add_values(v);
-    slot.last_t_s = t_s;
-    d.SetState(slot,
-               aborted ? v1::INTERFACE_STATE_ERROR
-               : drive != Impl::Drive::kMission ? v1::INTERFACE_STATE_WARNING
-                                                : v1::INTERFACE_STATE_OK,
-               aborted ? "failsafe" : drive != Impl::Drive::kMission ? "operator driving" : "");
-  }
-  // Operating areas.
-  const bool broken =
-      BreaksOperatingAreas(d.setup.scenario.areas(), d.truth.x_m(), d.truth.y_m(), &d.area_which);
-  if (broken != d.area_broken) {
-    d.area_detail = "outside the operating areas: " + d.area_which;
-    d.Log("event", broken ? "vehicle " + d.area_detail : "vehicle back inside the operating areas");
-  }
-  d.area_broken = broken;
-  // Faults of this vehicle (and render server loss).
-  if (!d.faults.empty()) {
-    d.faults.Step(t_s, &d.transitions);
-    for (const FaultTransition& transition : d.transitions) {
-      const ResolvedFault& fault = d.faults.faults()[transition.fault_index];
-      d.Log("event", std::string(transition.started ? "fault started: " : "fault ended: ") +
-                         fault.description);
-    }
-  }
-  if (!d.transitions.empty() || !d.faults_counted) {
-    d.faults_counted = true;
-    d.faults_active = 0;
-    d.faults_detail.clear();
-    for (size_t i = 0; i < d.faults.faults().size(); ++i) {
-      const ResolvedFault& fault = d.faults.faults()[i];
-      if ((fault.kind == FaultKind::kRenderServerLoss || fault.vehicle_index == 0) &&
-          d.faults.IsActive(i, t_s)) {
-        ++d.faults_active;
-        if (!d.faults_detail.empty()) d.faults_detail += "; ";
-        d.faults_detail += fault.description;
-      }
-    }
-  }
-  Impl::Slot& faults = d.slots[d.faults_slot];
-  faults.values.set_t_s(t_s);
-  faults.values.set_valid(true);
-  faults.values.clear_values();
-  faults.values.add_values(d.faults_active);
-  d.SetState(faults, d.faults_active > 0 ? v1::INTERFACE_STATE_ERROR : v1::INTERFACE_STATE_OK,
-             d.faults_detail);
+  d.NavigationValues(t_s, state);
+  d.ActuatorValues(t_s, step, *commands);
+  d.CheckOperatingAreas();
+  d.FaultValues(t_s);
   d.MissionValues();
 }
 
@@ -849,7 +621,7 @@ bool ConsoleModel::finished() const {
 
 size_t ConsoleModel::log_size() const {
   std::lock_guard lock(impl_->mu);
-  return impl_->log.size() + impl_->CountPendingLogs();
+  return impl_->LogSize();
 }
 
 std::string ConsoleModel::DescriptionJson() const {
@@ -860,35 +632,16 @@ std::string ConsoleModel::DescriptionJson() const {
 }
 
 std::string ConsoleModel::HistoryJson() const {
-  const Impl& d = *impl_;
-  std::lock_guard lock(d.mu);
+  std::lock_guard lock(impl_->mu);
   v1::ConsoleUpdate update;
-  v1::ConsoleHistory* history = update.mutable_history();
-  for (const v1::TrackPoint& point : d.track) *history->add_track() = point;
-  for (const v1::CoverageSegment& segment : d.coverage) *history->add_coverage() = segment;
-  for (const v1::LogEntry& entry : d.log) *history->add_log() = entry;
-  for (const v1::ConsoleState& state : d.states) *history->add_states() = state;
-  for (const Impl::Slot& slot : d.slots) {
-    if (!slot.waterfall_rows.empty()) {
-      v1::WaterfallRows* rows = history->add_waterfall();
-      rows->set_sensor(slot.info->name());
-      rows->set_samples(static_cast<uint32_t>(slot.waterfall_rows.back().size() / 2));
-      for (size_t r = 0; r < slot.waterfall_rows.size(); ++r) {
-        rows->add_t_s(slot.waterfall_t_s[r]);
-        rows->mutable_rows()->append(reinterpret_cast<const char*>(slot.waterfall_rows[r].data()),
-                                     slot.waterfall_rows[r].size());
-      }
-    }
-    if (slot.last_camera) *history->add_cameras() = *slot.last_camera;
-  }
-  std::string json = ToJson(update);
-  return json;
+  impl_->history.Fill(update.mutable_history());
+  return ToJson(update);
 }
 
 std::string ConsoleModel::StateJson() const {
   std::lock_guard lock(impl_->mu);
-  if (impl_->states.empty()) return "{}";
-  return ToJson(impl_->states.back());
+  const v1::ConsoleState* state = impl_->history.last_state();
+  return state == nullptr ? "{}" : ToJson(*state);
 }
 
 void ConsoleModel::TakeUpdates(std::vector<std::string>* out) {
@@ -901,47 +654,10 @@ void ConsoleModel::TakeUpdates(std::vector<std::string>* out) {
     d.description_dirty = false;
   }
   for (Impl::Slot& slot : d.slots) d.FlushWaterfall(slot);
-  const Clock::time_point now = Clock::now();
-  if (d.started && now >= d.next_state_wall) {
-    d.next_state_wall = now + std::chrono::duration_cast<Clock::duration>(
-                                  std::chrono::duration<double>(1.0 / d.options.state_rate_hz));
-    v1::ConsoleUpdate update;
-    *update.mutable_state() = d.BuildState();
-    d.states.push_back(update.state());
-    while (d.states.size() > d.options.history_states) d.states.pop_front();
-    d.pending.push_back(std::move(update));
-  }
-  for (v1::ConsoleUpdate& update : d.pending) {
+  d.MaybeQueueState();
+  for (const v1::ConsoleUpdate& update : d.pending) {
     out->push_back(ToJson(update));
-    switch (update.update_case()) {
-      case v1::ConsoleUpdate::kTrack:
-        d.track.push_back(update.track());
-        if (d.track.size() > kMaxTrackPoints) {
-          // Keep every other point of the older half: the whole run stays on the map.
-          std::vector<v1::TrackPoint> thinned;
-          for (size_t i = 0; i < d.track.size(); ++i) {
-            if (i >= d.track.size() / 2 || i % 2 == 0) thinned.push_back(d.track[i]);
-          }
-          d.track = std::move(thinned);
-        }
-        break;
-      case v1::ConsoleUpdate::kCoverage:
-        d.coverage.push_back(update.coverage());
-        break;
-      case v1::ConsoleUpdate::kLog:
-        d.log.push_back(update.log());
-        break;
-      case v1::ConsoleUpdate::kWaterfall:
-        d.KeepWaterfall(update.waterfall());
-        break;
-      case v1::ConsoleUpdate::kCamera: {
-        const auto it = d.slot_index.find(update.camera().sensor());
-        if (it != d.slot_index.end()) d.slots[it->second].last_camera = update.camera();
-        break;
-      }
-      default:
-        break;
-    }
+    d.history.Keep(update);
   }
   d.pending.clear();
 }
@@ -967,119 +683,25 @@ std::string ConsoleModel::HandleCommand(std::string_view json, const std::string
   if (d.finished && command.command_case() != v1::ConsoleCommand::kComment) {
     return error_json("ConsoleCommand: the run has finished");
   }
-  const uint32_t id = command.command_id();
-  const std::string from = " (" + source + ")";
-  switch (command.command_case()) {
-    case v1::ConsoleCommand::kTakeControl:
-      d.drive = Impl::Drive::kHold;
-      d.pending_take = true;
-      d.Log("command", "take control" + from);
-      break;
-    case v1::ConsoleCommand::kReleaseControl:
-      d.drive = Impl::Drive::kMission;
-      d.Log("command", "release control to the " +
-                           std::string(d.options.control_port ? "controller" : "mission") + from);
-      break;
-    case v1::ConsoleCommand::kPause:
-      if (!d.paused) d.Log("command", "pause" + from);
-      d.paused = true;
-      d.cv.notify_all();
-      d.applied_command_id = id;
-      d.next_state_wall = {};
-      return {};
-    case v1::ConsoleCommand::kResume:
-      if (d.paused) d.Log("command", "resume" + from);
-      d.paused = false;
-      d.cv.notify_all();
-      d.applied_command_id = id;
-      d.next_state_wall = {};
-      return {};
-    case v1::ConsoleCommand::kAbort:
-      if (!d.aborted) d.Log("command", "abort: failsafe, thrusters 0 and fins 0 until the end" + from);
-      d.aborted = true;
-      break;
-    case v1::ConsoleCommand::kActuators: {
-      const std::string error = CheckActuatorSetpoint(command.actuators(), *d.model);
-      if (!error.empty()) return error_json(error);
-      if (d.drive != Impl::Drive::kActuators && d.drive != Impl::Drive::kHold) d.pending_take = true;
-      d.drive = Impl::Drive::kActuators;
-      for (const auto& [name, value] : command.actuators().thruster_command()) {
-        (*d.pending_actuators.mutable_thruster_command())[name] = value;
-      }
-      for (const auto& [name, value] : command.actuators().fin_angle_rad()) {
-        (*d.pending_actuators.mutable_fin_angle_rad())[name] = value;
-      }
-      d.have_pending_actuators = true;
-      std::string text;
-      for (const auto& [name, value] : command.actuators().thruster_command()) {
-        const auto& logged = d.last_logged_actuators.thruster_command();
-        if (logged.count(name) && logged.at(name) == value) continue;
-        text += " " + name + "=" + std::to_string(value);
-        (*d.last_logged_actuators.mutable_thruster_command())[name] = value;
-      }
-      for (const auto& [name, value] : command.actuators().fin_angle_rad()) {
-        const auto& logged = d.last_logged_actuators.fin_angle_rad();
-        if (logged.count(name) && logged.at(name) == value) continue;
-        text += " " + name + "=" + std::to_string(value) + " rad";
-        (*d.last_logged_actuators.mutable_fin_angle_rad())[name] = value;
-      }
-      if (!text.empty()) d.Log("command", "actuators" + text + from);
-      break;
-    }
-    case v1::ConsoleCommand::kAutopilot: {
-      const std::string error = CheckAutopilotSetpoint(command.autopilot());
-      if (!error.empty()) return error_json(error);
-      d.drive = Impl::Drive::kAutopilot;
-      d.autopilot = command.autopilot();
-      d.have_pending_autopilot = true;
-      const v1::AutopilotSetpoint& s = command.autopilot();
-      const v1::AutopilotSetpoint& l = d.last_logged_autopilot;
-      if (s.depth_m() != l.depth_m() || s.heading_rad() != l.heading_rad() ||
-          s.speed_mps() != l.speed_mps()) {
-        char text[160];
-        std::snprintf(text, sizeof(text), "autopilot depth %.2f m, heading %.1f deg, speed %.2f m/s",
-                      s.depth_m(), s.heading_rad() * 180.0 / M_PI, s.speed_mps());
-        d.Log("command", text + from);
-        d.last_logged_autopilot = s;
-      }
-      break;
-    }
-    case v1::ConsoleCommand::kComment: {
-      const v1::OperatorComment& comment = command.comment();
-      if (comment.text().empty()) return error_json("comment.text is empty");
-      if (comment.text().size() > kMaxCommentChars) {
-        return error_json("comment.text has " + std::to_string(comment.text().size()) +
-                          " characters, more than " + std::to_string(kMaxCommentChars));
-      }
-      if (comment.entry_id() != 0 && !d.LogEntryExists(comment.entry_id())) {
-        return error_json("comment.entry_id " + std::to_string(comment.entry_id()) +
-                          ": no such log entry");
-      }
-      d.Log("comment", comment.text(), comment.entry_id());
-      d.applied_command_id = id;
-      d.next_state_wall = {};
-      return {};
-    }
-    case v1::ConsoleCommand::COMMAND_NOT_SET:
-      return error_json("ConsoleCommand: no command set (one of take_control, release_control, "
-                        "pause, resume, abort, actuators, autopilot, comment)");
+  const ConsoleCommands::Accepted accepted = d.commands.Accept(
+      command, source, d.options.control_port,
+      [&d](uint32_t id) { return id >= 1 && id <= d.LogSize(); },
+      [&d](const std::string& kind, const std::string& message, uint32_t comment_on) {
+        d.Log(kind, message, comment_on);
+      });
+  if (!accepted.error.empty()) return error_json(accepted.error);
+  if (accepted.applied_now) {
+    d.cv.notify_all();  // a paused run thread re-checks
+    d.next_state_wall = {};
   }
-  d.pending_command_id = id;
   return {};
 }
 
 std::string ConsoleModel::LogCsv() const {
-  const Impl& d = *impl_;
-  std::lock_guard lock(d.mu);
-  std::ostringstream csv;
-  csv << "t_s,wall_unix_s,id,kind,comment_on,message\n";
-  char head[96];
-  for (const v1::LogEntry& entry : d.log) {
-    std::snprintf(head, sizeof(head), "%.3f,%.3f,%u,", entry.t_s(), entry.wall_unix_s(), entry.id());
-    csv << head << entry.kind() << ',' << entry.comment_on() << ',' << CsvQuoted(entry.message())
-        << '\n';
-  }
-  return csv.str();
+  std::lock_guard lock(impl_->mu);
+  std::string csv = kConsoleLogCsvHeader;
+  for (const v1::LogEntry& entry : impl_->history.log()) csv += ConsoleLogCsvRow(entry);
+  return csv;
 }
 
 }  // namespace bathyray
