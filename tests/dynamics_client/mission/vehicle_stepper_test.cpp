@@ -16,8 +16,9 @@ namespace {
 VehicleSetup MakeSetup(const std::string& vehicle_file) {
   VehicleSetup setup;
   setup.name = "v";
-  LoadMessageFile(std::string(BATHYRAY_SOURCE_DIR) + "/dynamics_client/vehicles/" + vehicle_file,
-                  &setup.vehicle);
+  std::string path = BATHYRAY_SOURCE_DIR;
+  path.append("/dynamics_client/vehicles/").append(vehicle_file);
+  LoadMessageFile(path, &setup.vehicle);
   setup.initial_pose_ned = MakePoseProto({10.0, 20.0, 5.0}, RollPitchYaw{});
   return setup;
 }
