@@ -32,6 +32,9 @@ function(bathyray_add_test_binary name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock bathyray::warnings)
+  # GCC 12 warns -Wrestrict falsely on short std::string assignments and concatenations
+  # inlined into test bodies (GCC bug 105651); with -Werror that fails CI's build.
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   target_compile_definitions(${name} PRIVATE BATHYRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # ::testing::TempDir() is this build tree's own folder, so test runs of two build
   # trees (or a CI run next to a developer's) never write each other's files.
