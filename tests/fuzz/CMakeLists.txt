@@ -80,7 +80,8 @@ add_library(fuzz_proto STATIC
   ${BATHYRAY_ROOT}/proto/content_hash.cpp
   ${BATHYRAY_ROOT}/proto/message_file.cpp
   ${BATHYRAY_ROOT}/proto/text_scan.cpp
-  ${BATHYRAY_ROOT}/proto/scene_upload.cpp)
+  ${BATHYRAY_ROOT}/proto/scene_upload.cpp
+  ${BATHYRAY_ROOT}/proto/seabed_material.cpp)
 target_include_directories(fuzz_proto PUBLIC ${BATHYRAY_ROOT})
 target_link_libraries(fuzz_proto PUBLIC fuzz_proto_gen Eigen3::Eigen OpenSSL::Crypto yaml-cpp)
 
@@ -91,7 +92,6 @@ target_link_libraries(fuzz_proto PUBLIC fuzz_proto_gen Eigen3::Eigen OpenSSL::Cr
 # renderers fuzz_render_request runs. One library, since these folders call each other.
 file(GLOB BATHYRAY_FUZZ_ACOUSTIC_SRCS CONFIGURE_DEPENDS ${BATHYRAY_ROOT}/render_server/acoustic/*.cpp)
 add_library(fuzz_server STATIC
-  ${BATHYRAY_ROOT}/proto/seabed_material.cpp
   ${BATHYRAY_ROOT}/render_server/scene/elevation_grid.cpp
   ${BATHYRAY_ROOT}/render_server/scene/triangle_mesh.cpp
   ${BATHYRAY_ROOT}/render_server/scene/esri_ascii_grid.cpp
