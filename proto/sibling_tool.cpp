@@ -18,12 +18,6 @@ extern char** environ;
 namespace bathyray {
 namespace {
 
-std::filesystem::path ExecutableDir() {
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  return error ? std::filesystem::path() : exe.parent_path();
-}
-
 bool IsExecutableFile(const std::string& path) {
   std::error_code error;
   return std::filesystem::is_regular_file(path, error) && access(path.c_str(), X_OK) == 0;
@@ -55,6 +49,12 @@ std::string FromPath(const std::string& name) {
 }
 
 }  // namespace
+
+std::string ExecutableDir() {
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::string() : exe.parent_path().string();
+}
 
 std::vector<std::string> SiblingToolCandidates(const std::string& name) {
   std::vector<std::string> paths;

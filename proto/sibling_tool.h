@@ -13,6 +13,9 @@
 
 namespace bathyray {
 
+// The folder of the running executable (/proc/self/exe), or "" when unknown.
+std::string ExecutableDir();
+
 // The places tried for `name`, in order (PATH last, as "PATH").
 std::vector<std::string> SiblingToolCandidates(const std::string& name);
 

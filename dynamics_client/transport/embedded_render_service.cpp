@@ -9,15 +9,10 @@
 #include <system_error>
 
 #include "proto/render_service_module.h"
+#include "proto/sibling_tool.h"
 
 namespace bathyray {
 namespace {
-
-std::filesystem::path ExecutableDir() {
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  return error ? std::filesystem::path() : exe.parent_path();
-}
 
 std::string JoinLines(const std::vector<std::string>& items) {
   std::string text;
