@@ -32,6 +32,7 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -127,8 +128,9 @@ inline v1::SonarSignalSpec SuiteSignal() {
 // turn them into renderer parameters.
 inline v1::EchoSounderSpec EchoSpecCase(const Workload& w) {
   v1::EchoSounderSpec spec;
-  *spec.mutable_mount_body() = MakePoseProto(Eigen::Vector3d::Zero(), {0.0, -M_PI / 2, 0.0});
-  spec.set_cone_half_angle_rad(3.0 * M_PI / 180.0);
+  *spec.mutable_mount_body() =
+      MakePoseProto(Eigen::Vector3d::Zero(), {0.0, -std::numbers::pi / 2, 0.0});
+  spec.set_cone_half_angle_rad(3.0 * std::numbers::pi / 180.0);
   spec.set_max_range_m(200.0);
   spec.set_range_resolution_m(0.05);
   spec.set_ray_count(w.rays_per_beam);
@@ -158,7 +160,8 @@ inline SideScanParams SideScanCase(const Workload& w) {
 
 inline v1::MultibeamSpec MultibeamSpecCase(const Workload& w) {
   v1::MultibeamSpec spec;
-  *spec.mutable_mount_body() = MakePoseProto(Eigen::Vector3d::Zero(), {0.0, -M_PI / 2, 0.0});
+  *spec.mutable_mount_body() =
+      MakePoseProto(Eigen::Vector3d::Zero(), {0.0, -std::numbers::pi / 2, 0.0});
   spec.set_beam_count(w.beams);
   spec.set_swath_angle_rad(2.0);
   spec.mutable_along_track()->set_beamwidth_rad(0.0175);

@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "proto/frames.h"
@@ -36,8 +37,9 @@ const Scene& BenchScene() {
 
 EchoSounderParams Params(uint32_t rays) {
   EchoSounderParams p;
-  p.X_BS = MakeTransform(Eigen::Vector3d::Zero(), QuaternionFromRollPitchYaw({0, -M_PI / 2, 0}));
-  p.cone_half_angle_rad = 10.0 * M_PI / 180.0;
+  p.X_BS = MakeTransform(Eigen::Vector3d::Zero(),
+                         QuaternionFromRollPitchYaw({0, -std::numbers::pi / 2, 0}));
+  p.cone_half_angle_rad = 10.0 * std::numbers::pi / 180.0;
   p.max_range_m = 100.0;
   p.range_resolution_m = 0.05;
   p.ray_count = rays;

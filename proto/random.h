@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 
 namespace bathyray {
 
@@ -34,7 +35,7 @@ class SplitMix64 {
     while (u1 <= 0.0) u1 = NextUniform();
     const double u2 = NextUniform();
     const double radius = std::sqrt(-2.0 * std::log(u1));
-    const double angle = 6.283185307179586 * u2;
+    const double angle = 2.0 * std::numbers::pi * u2;
     spare_ = radius * std::sin(angle);
     has_spare_ = true;
     return radius * std::cos(angle);

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -67,7 +68,7 @@ inline constexpr double kMinGrazingAngleRad = 1e-3;
 // ray and the surface, pi/2 at normal incidence): 10 log10(mu) + 20 log10(sin(grazing)),
 // with grazing clamped to [kMinGrazingAngleRad, pi/2].
 inline double BackscatterStrengthDb(SeabedMaterial material, double grazing_angle_rad) {
-  constexpr double kHalfPi = 1.5707963267948966;
+  constexpr double kHalfPi = std::numbers::pi / 2;
   double grazing = grazing_angle_rad;
   if (!(grazing > kMinGrazingAngleRad)) grazing = kMinGrazingAngleRad;
   grazing = std::min(grazing, kHalfPi);

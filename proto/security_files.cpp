@@ -16,11 +16,13 @@
 #include <openssl/sha.h>
 #include <openssl/x509.h>
 
+#include "proto/checks.h"
+
 namespace bathyray {
 namespace {
 
 [[noreturn]] void Fail(std::string_view option, const std::string& file, const std::string& problem) {
-  throw std::runtime_error(std::string(option) + " '" + file + "': " + problem);
+  Throw<std::runtime_error>(option, " '", file, "': ", problem);
 }
 
 std::string ReadFile(std::string_view option, const std::string& file) {

@@ -18,11 +18,10 @@
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
 #include "proto/scene_upload.h"
+#include "proto/units.h"
 
 namespace bathyray {
 namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 std::string StatusText(const std::string& rpc, const grpc::Status& status) {
   return rpc + " failed (status " + std::to_string(status.error_code()) + "): " +

@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -42,11 +43,10 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kPi = 3.14159265358979323846;
 
 double Wrap(double angle_rad) {
-  while (angle_rad > kPi) angle_rad -= 2.0 * kPi;
-  while (angle_rad <= -kPi) angle_rad += 2.0 * kPi;
+  while (angle_rad > std::numbers::pi) angle_rad -= 2.0 * std::numbers::pi;
+  while (angle_rad <= -std::numbers::pi) angle_rad += 2.0 * std::numbers::pi;
   return angle_rad;
 }
 

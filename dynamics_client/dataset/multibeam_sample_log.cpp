@@ -11,6 +11,7 @@
 
 #include "dynamics_client/dataset/dataset_json.h"
 #include "dynamics_client/dataset/waterfall_image.h"
+#include "proto/ply_header.h"
 
 namespace bathyray {
 namespace {
@@ -89,13 +90,12 @@ class MultibeamSampleLog : public SensorLog {
     const std::string ply = "sensors/" + config_.name() + ".ply";
     const std::string sidecar = "sensors/" + config_.name() + ".json";
     {
-      std::string header = "ply\nformat binary_little_endian 1.0\ncomment Bathyray dataset sample " +
-                           context_.sample_name + " multibeam " + config_.name() +
-                           " (NED metres)\nelement vertex " + std::to_string(vertex_count_) +
-                           "\nproperty double x\nproperty double y\nproperty double z\n"
-                           "property float intensity_db\nproperty uint object_id\n"
-                           "property uint ping\nproperty ushort beam\nproperty uchar quality\n"
-                           "end_header\n";
+      const std::string comment = "Bathyray dataset sample " + context_.sample_name + " multibeam " +
+                                  config_.name() + " (NED metres)";
+      const std::string header = PlyVertexHeader(
+          "binary_little_endian", comment, vertex_count_,
+          {{"double", "x"}, {"double", "y"}, {"double", "z"}, {"float", "intensity_db"},
+           {"uint", "object_id"}, {"uint", "ping"}, {"ushort", "beam"}, {"uchar", "quality"}});
       std::ofstream file(context_.Absolute(ply), std::ios::binary | std::ios::trunc);
       file << header << vertices_;
       if (!file.flush()) throw std::runtime_error(context_.Absolute(ply) + ": cannot be written");

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "proto/checks.h"
+
 namespace bathyray {
 namespace {
 
@@ -73,7 +75,7 @@ class HeaderParser {
 
  private:
   [[noreturn]] void Fail(const std::string& what) const {
-    throw std::runtime_error(path_ + ": npy header " + what + " in \"" + std::string(text_) + "\"");
+    Throw<std::runtime_error>(path_, ": npy header ", what, " in \"", text_, "\"");
   }
   char Peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
   void SkipSpace() {

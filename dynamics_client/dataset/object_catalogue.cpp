@@ -3,11 +3,12 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
+#include "proto/checks.h"
 #include "proto/message_file.h"
 #include "proto/seabed_material.h"
+#include "proto/text_scan.h"
 #include "render_server/scene/object_mesh.h"
 #include "render_server/scene/scene_error.h"
 #include "render_server/scene/triangle_mesh.h"
@@ -15,15 +16,8 @@
 namespace bathyray {
 namespace {
 
-std::string Num(double value) {
-  std::ostringstream os;
-  os.precision(9);
-  os << value;
-  return os.str();
-}
-
 [[noreturn]] void Fail(const std::string& path, const std::string& field, const std::string& what) {
-  throw std::runtime_error(path + ": " + field + ": " + what);
+  Throw<std::runtime_error>(path, ": ", field, ": ", what);
 }
 
 bool IsClassNameChar(char c) {
@@ -50,10 +44,12 @@ void CheckClass(const std::string& path, const std::string& field, const v1::Cat
   if (!scale_default &&
       (!std::isfinite(scale_min) || !std::isfinite(scale_max) || scale_min <= 0.0 || scale_max < scale_min)) {
     Fail(path, field + ".scale",
-         "needs 0 < min <= max (both 0 means 1), got min " + Num(scale_min) + ", max " + Num(scale_max));
+         "needs 0 < min <= max (both 0 means 1), got min " + FormatNumber(scale_min) + ", max " +
+             FormatNumber(scale_max));
   }
   if (!std::isfinite(object.max_tilt_deg()) || object.max_tilt_deg() < 0.0 || object.max_tilt_deg() >= 90.0) {
-    Fail(path, field + ".max_tilt_deg", "must be in [0, 90), got " + Num(object.max_tilt_deg()));
+    Fail(path, field + ".max_tilt_deg",
+         "must be in [0, 90), got " + FormatNumber(object.max_tilt_deg()));
   }
   if (object.mesh().empty()) Fail(path, field + ".mesh", "must be set");
 }
@@ -105,18 +101,21 @@ LoadedCatalogue LoadObjectCatalogue(const std::string& path) {
     loaded.triangle_count = mesh_O.triangles.size();
     if (std::abs(bounds.max().z()) > kCatalogueFrameToleranceM) {
       Fail(path, field + ".mesh",
-           "'" + object.mesh() + "' must rest with its lowest point at z = 0 (z down, every vertex z <= 0), "
-           "its largest z is " + Num(bounds.max().z()) + " m");
+           "'" + object.mesh() +
+               "' must rest with its lowest point at z = 0 (z down, every vertex z <= 0), "
+               "its largest z is " +
+               FormatNumber(bounds.max().z()) + " m");
     }
     const Eigen::Vector3d centre_O = bounds.center();
     if (std::abs(centre_O.x()) > kCatalogueFrameToleranceM || std::abs(centre_O.y()) > kCatalogueFrameToleranceM) {
       Fail(path, field + ".mesh",
-           "'" + object.mesh() + "' must be centred on x = y = 0, its bounding box centre is (" + Num(centre_O.x()) +
-               ", " + Num(centre_O.y()) + ") m");
+           "'" + object.mesh() + "' must be centred on x = y = 0, its bounding box centre is (" +
+               FormatNumber(centre_O.x()) + ", " + FormatNumber(centre_O.y()) + ") m");
     }
     if (!(bounds.sizes().minCoeff() > 0.0)) {
-      Fail(path, field + ".mesh", "'" + object.mesh() + "' is flat (bounds " + Num(bounds.sizes().x()) + " x " +
-                                      Num(bounds.sizes().y()) + " x " + Num(bounds.sizes().z()) + " m)");
+      Fail(path, field + ".mesh",
+           "'" + object.mesh() + "' is flat (bounds " + FormatNumber(bounds.sizes().x()) + " x " +
+               FormatNumber(bounds.sizes().y()) + " x " + FormatNumber(bounds.sizes().z()) + " m)");
     }
     loaded.vertices_O_m.reserve(mesh_O.vertices_m.size());
     for (const Eigen::Vector3f& p_O : mesh_O.vertices_m) loaded.vertices_O_m.push_back(p_O.cast<double>());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -14,7 +15,7 @@
 namespace bathyray {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using std::numbers::pi;
 
 // The horizontal footprint rectangle used against overlaps: centre, unit axis along the
 // object's x (yaw), half-length along it and half-width across.
@@ -108,9 +109,9 @@ PlacementResult PlaceObjects(const v1::ObjectPlacement& placement, const LoadedC
       const int m = std::min(static_cast<int>(spec.materials_size() * random.NextUniform()), spec.materials_size() - 1);
       object.material = spec.materials(m);
     }
-    object.yaw_rad = 2.0 * kPi * random.NextUniform();
-    object.tilt_rad = spec.max_tilt_deg() * kPi / 180.0 * random.NextUniform();
-    const double tilt_azimuth_rad = 2.0 * kPi * random.NextUniform();
+    object.yaw_rad = 2.0 * pi * random.NextUniform();
+    object.tilt_rad = spec.max_tilt_deg() * pi / 180.0 * random.NextUniform();
+    const double tilt_azimuth_rad = 2.0 * pi * random.NextUniform();
     const double burial_draw = DrawRange(placement.burial_fraction(), 0.0, &random);
     object.burial_fraction = spec.buriable() ? burial_draw : 0.0;
 

@@ -4,14 +4,10 @@
 #include <charconv>
 #include <cmath>
 
+#include "proto/number_text.h"
+
 namespace bathyray {
 namespace {
-
-void AppendShortest(double value, std::string* out) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  out->append(buffer, result.ptr);
-}
 
 void AppendFixed4(double value, std::string* out) {
   char buffer[64];
@@ -23,11 +19,11 @@ void AppendFixed4(double value, std::string* out) {
 
 std::string Header(const SeabedGrid& grid) {
   std::string header = "ncols " + std::to_string(grid.cols) + "\nnrows " + std::to_string(grid.rows) + "\nxllcenter ";
-  AppendShortest(grid.y0_m, &header);
+  header += ExactNumber(grid.y0_m);
   header += "\nyllcenter ";
-  AppendShortest(grid.x0_m, &header);
+  header += ExactNumber(grid.x0_m);
   header += "\ncellsize ";
-  AppendShortest(grid.cell_size_m, &header);
+  header += ExactNumber(grid.cell_size_m);
   header += "\n";
   return header;
 }

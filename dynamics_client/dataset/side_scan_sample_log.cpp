@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -20,7 +21,7 @@
 namespace bathyray {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using std::numbers::pi;
 
 struct PingRecord {
   double t_s = 0.0;
@@ -198,10 +199,10 @@ class SideScanSampleLog : public SensorLog {
       channel.bytes_per_sample = bits <= 8 ? 1 : 2;
       channel.samples = n;
       channel.frequency_khz = static_cast<float>(frequency_khz);
-      channel.horizontal_beam_angle_deg = static_cast<float>(spec_.along_track().beamwidth_rad() * 180.0 / kPi);
-      channel.vertical_beam_angle_deg = static_cast<float>(spec_.across_track().beamwidth_rad() * 180.0 / kPi);
+      channel.horizontal_beam_angle_deg = static_cast<float>(spec_.along_track().beamwidth_rad() * 180.0 / pi);
+      channel.vertical_beam_angle_deg = static_cast<float>(spec_.across_track().beamwidth_rad() * 180.0 / pi);
       const auto& transducer = side == 0 ? spec_.port() : spec_.starboard();
-      channel.depression_deg = static_cast<float>(transducer.depression_angle_rad() * 180.0 / kPi);
+      channel.depression_deg = static_cast<float>(transducer.depression_angle_rad() * 180.0 / pi);
       channel.slant_range_m = spec_.max_range_m();
     }
     XtfWriter writer(path, info);
@@ -220,11 +221,11 @@ class SideScanSampleLog : public SensorLog {
       ping.ship_easting_m = p.y();
       ping.ship_northing_m = p.x();
       const RollPitchYaw rpy = RollPitchYawFromQuaternion(ToEigen(record.X_WB.orientation()));
-      double heading_deg = rpy.yaw_rad * 180.0 / kPi;
+      double heading_deg = rpy.yaw_rad * 180.0 / pi;
       if (heading_deg < 0.0) heading_deg += 360.0;
       ping.heading_deg = static_cast<float>(heading_deg);
-      ping.pitch_deg = static_cast<float>(rpy.pitch_rad * 180.0 / kPi);
-      ping.roll_deg = static_cast<float>(rpy.roll_rad * 180.0 / kPi);
+      ping.pitch_deg = static_cast<float>(rpy.pitch_rad * 180.0 / pi);
+      ping.roll_deg = static_cast<float>(rpy.roll_rad * 180.0 / pi);
       ping.altitude_m = static_cast<float>(record.altitude_m);
       ping.sensor_depth_m = static_cast<float>(p.z());
       const size_t j = i + 1 < pings_.size() ? i + 1 : (i > 0 ? i - 1 : i);

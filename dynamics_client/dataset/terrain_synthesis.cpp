@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 
@@ -10,12 +11,12 @@
 #include "render_server/scene/esri_ascii_grid.h"
 #include "render_server/scene/png_heightmap.h"
 #include "proto/text_scan.h"
+#include "proto/units.h"
 
 namespace bathyray {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
+using std::numbers::pi;
 
 // Value noise: random lattice values in [-1, 1] (hashed from the lattice point and a
 // seed, so no table is stored) blended with Perlin's quintic fade.
@@ -274,8 +275,8 @@ SeabedGrid SynthesiseTerrain(const v1::TerrainGenerator& terrain, uint64_t sampl
     draw->ripple_amplitude_m = DrawRange(ripples.amplitude_m(), 0.05, &ripple_random);
     draw->ripple_wavelength_m = DrawRange(ripples.wavelength_m(), 1.0, &ripple_random);
     draw->ripple_direction_deg = DrawRange(ripples.direction_deg(), 0.0, &ripple_random);
-    const double phase = 2.0 * kPi * ripple_random.NextUniform();
-    const double sinuosity_phase = 2.0 * kPi * ripple_random.NextUniform();
+    const double phase = 2.0 * pi * ripple_random.NextUniform();
+    const double sinuosity_phase = 2.0 * pi * ripple_random.NextUniform();
     const double lambda = draw->ripple_wavelength_m;
     const double c = std::cos(draw->ripple_direction_deg * kDegToRad);
     const double s = std::sin(draw->ripple_direction_deg * kDegToRad);
@@ -290,8 +291,8 @@ SeabedGrid SynthesiseTerrain(const v1::TerrainGenerator& terrain, uint64_t sampl
         if (weight == 0.0) continue;
         const double along_m = c * node_x(i) + s * node_y(j);
         const double crest_m = -s * node_x(i) + c * node_y(j);
-        const double delta_m = 0.2 * lambda * std::sin(2.0 * kPi * crest_m / (7.0 * lambda) + sinuosity_phase);
-        grid.depth_m[n] -= weight * draw->ripple_amplitude_m * std::sin(2.0 * kPi * (along_m + delta_m) / lambda + phase);
+        const double delta_m = 0.2 * lambda * std::sin(2.0 * pi * crest_m / (7.0 * lambda) + sinuosity_phase);
+        grid.depth_m[n] -= weight * draw->ripple_amplitude_m * std::sin(2.0 * pi * (along_m + delta_m) / lambda + phase);
       }
     }
   } else {

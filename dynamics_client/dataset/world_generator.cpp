@@ -6,48 +6,39 @@
 #include <cstdio>
 #include <filesystem>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "proto/checks.h"
+#include "proto/number_text.h"
 #include "proto/proto_conversions.h"
 #include "proto/random.h"
 #include "proto/seabed_material.h"
 #include "render_server/camera/jerlov_water.h"
 #include "render_server/scene/elevation_grid.h"
 #include "proto/text_scan.h"
+#include "proto/units.h"
 
 namespace bathyray {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
-
-std::string Num(double value) {
-  std::ostringstream os;
-  os.precision(10);
-  os << value;
-  return os.str();
-}
-
+// The config checks: std::invalid_argument "SOURCE: FIELD: what is wrong".
 class Checker {
  public:
   explicit Checker(const std::string& source) : source_(source) {}
 
   [[noreturn]] void Fail(const std::string& field, const std::string& what) const {
-    throw std::invalid_argument(source_ + ": " + field + ": " + what);
+    ThrowInvalidArgument(source_, ": ", field, ": ", what);
   }
-  void Finite(const std::string& field, double value) const {
-    if (!std::isfinite(value)) Fail(field, "must be finite, got " + Num(value));
-  }
+  void Finite(const std::string& field, double value) const { RequireFinite(value, Label(field)); }
   void AtLeast(const std::string& field, double value, double low) const {
     Finite(field, value);
-    if (value < low) Fail(field, "must be >= " + Num(low) + ", got " + Num(value));
+    Require(value >= low, value, Label(field), "must be >= " + MessageNumber(low));
   }
   void Within(const std::string& field, double value, double low, double high) const {
     Finite(field, value);
-    if (value < low || value > high) Fail(field, "must be in [" + Num(low) + ", " + Num(high) + "], got " + Num(value));
+    RequireInRange(value, low, high, Label(field));
   }
   // A UniformRange: finite, min <= max, inside [low, high]; positive: min > 0 when set.
   void Range(const std::string& field, const v1::UniformRange& range, double low, double high,
@@ -55,17 +46,23 @@ class Checker {
     Finite(field + ".min", range.min());
     Finite(field + ".max", range.max());
     if (range.min() > range.max()) {
-      Fail(field, "min " + Num(range.min()) + " is above max " + Num(range.max()));
+      Fail(field,
+           "min " + MessageNumber(range.min()) + " is above max " + MessageNumber(range.max()));
     }
     if (!RangeIsSet(range)) return;
     if (range.min() < low || range.max() > high) {
-      Fail(field, "must lie in [" + Num(low) + ", " + Num(high) + "], got [" + Num(range.min()) + ", " +
-                      Num(range.max()) + "]");
+      Fail(field, "must lie in [" + MessageNumber(low) + ", " + MessageNumber(high) + "], got [" +
+                      MessageNumber(range.min()) + ", " + MessageNumber(range.max()) + "]");
     }
-    if (positive && range.min() <= 0.0) Fail(field + ".min", "must be > 0, got " + Num(range.min()));
+    if (positive && range.min() <= 0.0) {
+      Fail(field + ".min", "must be > 0, got " + MessageNumber(range.min()));
+    }
   }
 
  private:
+  // The FIELD of the Require checks' "FIELD must be ..., got VALUE".
+  std::string Label(const std::string& field) const { return source_ + ": " + field + ":"; }
+
   std::string source_;
 };
 
@@ -96,11 +93,15 @@ SurveyLine DrawSurveyLine(const v1::SurveyDraw& survey, const SeabedGrid& seabed
   };
   if (!inside(line.run_in_start_ne_m) || !inside(line.end_ne_m)) {
     throw std::invalid_argument(
-        "survey.line_length_m: the line of " + Num(line.length_m) + " m plus its run-in of " + Num(line.run_in_m) +
-        " m (heading " + Num(line.heading_rad / kDegToRad) + " deg, offset " + Num(line.offset_m) +
-        " m) runs from (" + Num(line.run_in_start_ne_m.x()) + ", " + Num(line.run_in_start_ne_m.y()) + ") to (" +
-        Num(line.end_ne_m.x()) + ", " + Num(line.end_ne_m.y()) + ") m, outside the world [" + Num(seabed.x0_m) +
-        ", " + Num(seabed.x_max_m()) + "] x [" + Num(seabed.y0_m) + ", " + Num(seabed.y_max_m()) + "] m");
+        "survey.line_length_m: the line of " + MessageNumber(line.length_m) +
+        " m plus its run-in of " + MessageNumber(line.run_in_m) + " m (heading " +
+        MessageNumber(line.heading_rad / kDegToRad) + " deg, offset " +
+        MessageNumber(line.offset_m) + " m) runs from (" +
+        MessageNumber(line.run_in_start_ne_m.x()) + ", " +
+        MessageNumber(line.run_in_start_ne_m.y()) + ") to (" + MessageNumber(line.end_ne_m.x()) +
+        ", " + MessageNumber(line.end_ne_m.y()) + ") m, outside the world [" +
+        MessageNumber(seabed.x0_m) + ", " + MessageNumber(seabed.x_max_m()) + "] x [" +
+        MessageNumber(seabed.y0_m) + ", " + MessageNumber(seabed.y_max_m()) + "] m");
   }
   const double shallowest_m = seabed.MinDepthAlongSegment(line.run_in_start_ne_m.x(), line.run_in_start_ne_m.y(),
                                                           line.end_ne_m.x(), line.end_ne_m.y());
@@ -109,9 +110,10 @@ SurveyLine DrawSurveyLine(const v1::SurveyDraw& survey, const SeabedGrid& seabed
   line.start_altitude_m = start_seabed_m - line.depth_m;
   line.min_altitude_m = shallowest_m - line.depth_m;
   if (!(line.depth_m > 0.0)) {
-    throw std::invalid_argument("survey.altitude_m: altitude " + Num(line.altitude_m) +
-                                " m over a seabed whose shallowest point under the line is " + Num(shallowest_m) +
-                                " m deep puts the vehicle at depth " + Num(line.depth_m) + " m (not below the surface)");
+    throw std::invalid_argument("survey.altitude_m: altitude " + MessageNumber(line.altitude_m) +
+                                " m over a seabed whose shallowest point under the line is " +
+                                MessageNumber(shallowest_m) + " m deep puts the vehicle at depth " +
+                                MessageNumber(line.depth_m) + " m (not below the surface)");
   }
   return line;
 }
@@ -311,19 +313,24 @@ void ValidateDatasetWorldConfig(const v1::DatasetConfig& config, const std::stri
   check.AtLeast("terrain.cell_size_m", terrain.cell_size_m(), 0.0);
   const double size_m = TerrainSizeM(terrain);
   const double cell_m = TerrainCellSizeM(terrain);
-  if (terrain.size_m() != 0.0 && terrain.size_m() < 1.0) check.Fail("terrain.size_m", "must be >= 1 m, got " + Num(size_m));
+  if (terrain.size_m() != 0.0 && terrain.size_m() < 1.0) {
+    check.Fail("terrain.size_m", "must be >= 1 m, got " + MessageNumber(size_m));
+  }
   if (terrain.cell_size_m() != 0.0 && terrain.cell_size_m() < 0.01) {
-    check.Fail("terrain.cell_size_m", "must be >= 0.01 m, got " + Num(cell_m));
+    check.Fail("terrain.cell_size_m", "must be >= 0.01 m, got " + MessageNumber(cell_m));
   }
   const double cells = size_m / cell_m;
   if (std::abs(cells - std::round(cells)) > 1e-6 * std::max(1.0, cells)) {
-    check.Fail("terrain.cell_size_m", "must divide terrain.size_m " + Num(size_m) + " into whole cells, got " +
-                                          Num(cell_m) + " (" + Num(cells) + " cells)");
+    check.Fail("terrain.cell_size_m", "must divide terrain.size_m " + MessageNumber(size_m) +
+                                          " into whole cells, got " + MessageNumber(cell_m) + " (" +
+                                          MessageNumber(cells) + " cells)");
   }
   const double nodes = std::round(cells) + 1.0;
   if (nodes < 2.0 || nodes * nodes > static_cast<double>(kMaxGridCells)) {
-    check.Fail("terrain.cell_size_m", Num(cell_m) + " m over " + Num(size_m) + " m gives " + Num(nodes) + " x " +
-                                          Num(nodes) + " nodes; the limit is " + std::to_string(kMaxGridCells));
+    check.Fail("terrain.cell_size_m", MessageNumber(cell_m) + " m over " + MessageNumber(size_m) +
+                                          " m gives " + MessageNumber(nodes) + " x " +
+                                          MessageNumber(nodes) + " nodes; the limit is " +
+                                          std::to_string(kMaxGridCells));
   }
   check.Range("terrain.depth_m", terrain.depth_m(), 0.0, 12000.0, true);
   const v1::FractalRelief& fractal = terrain.fractal();
@@ -338,7 +345,8 @@ void ValidateDatasetWorldConfig(const v1::DatasetConfig& config, const std::stri
   const double shortest_ripple_m = RangeIsSet(ripples.wavelength_m()) ? ripples.wavelength_m().min() : 1.0;
   if (ripples.probability() > 0.0 && shortest_ripple_m < 3.0 * cell_m) {
     check.Fail("terrain.ripples.wavelength_m",
-               "min " + Num(shortest_ripple_m) + " m is shorter than 3 cells of " + Num(cell_m) +
+               "min " + MessageNumber(shortest_ripple_m) + " m is shorter than 3 cells of " +
+                   MessageNumber(cell_m) +
                    " m (the grid cannot show it; lower terrain.cell_size_m)");
   }
   check.Range("terrain.ripples.direction_deg", ripples.direction_deg(), -3600.0, 3600.0);
@@ -362,7 +370,8 @@ void ValidateDatasetWorldConfig(const v1::DatasetConfig& config, const std::stri
     }
     check.Finite(field + ".weight", patches.materials(k).weight());
     if (!(patches.materials(k).weight() > 0.0)) {
-      check.Fail(field + ".weight", "must be > 0, got " + Num(patches.materials(k).weight()));
+      check.Fail(field + ".weight",
+                 "must be > 0, got " + MessageNumber(patches.materials(k).weight()));
     }
   }
   check.AtLeast("terrain.materials.patch_size_m", patches.patch_size_m(), 0.0);
@@ -386,7 +395,8 @@ void ValidateDatasetWorldConfig(const v1::DatasetConfig& config, const std::stri
     }
     check.Finite(field + ".weight", objects.classes(k).weight());
     if (!(objects.classes(k).weight() > 0.0)) {
-      check.Fail(field + ".weight", "must be > 0, got " + Num(objects.classes(k).weight()));
+      check.Fail(field + ".weight",
+                 "must be > 0, got " + MessageNumber(objects.classes(k).weight()));
     }
   }
   check.Range("objects.burial_fraction", objects.burial_fraction(), 0.0, 1.0);
@@ -418,11 +428,13 @@ void ValidateDatasetWorldConfig(const v1::DatasetConfig& config, const std::stri
     const double reach_m = MaxAbs(survey.offset_m()) + 0.5 * LineLengthM(survey) + RunInS(survey) * SpeedMps(survey);
     if (reach_m > 0.5 * size_m) {
       check.Fail("survey.line_length_m",
-                 "a line of " + Num(LineLengthM(survey)) + " m does not fit for every heading: half of it (" +
-                     Num(0.5 * LineLengthM(survey)) + " m) plus the run-in (" +
-                     Num(RunInS(survey) * SpeedMps(survey)) + " m) plus the largest offset (" +
-                     Num(MaxAbs(survey.offset_m())) + " m) is " + Num(reach_m) +
-                     " m, more than half of terrain.size_m (" + Num(0.5 * size_m) + " m)");
+                 "a line of " + MessageNumber(LineLengthM(survey)) +
+                     " m does not fit for every heading: half of it (" +
+                     MessageNumber(0.5 * LineLengthM(survey)) + " m) plus the run-in (" +
+                     MessageNumber(RunInS(survey) * SpeedMps(survey)) +
+                     " m) plus the largest offset (" + MessageNumber(MaxAbs(survey.offset_m())) +
+                     " m) is " + MessageNumber(reach_m) + " m, more than half of terrain.size_m (" +
+                     MessageNumber(0.5 * size_m) + " m)");
     }
   }
 }

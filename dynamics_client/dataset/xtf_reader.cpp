@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "proto/checks.h"
+
 namespace bathyray {
 namespace {
 
@@ -37,8 +39,8 @@ class Parser {
  private:
   [[noreturn]] void Fail(std::size_t offset, const std::string& field,
                          const std::string& what) const {
-    throw std::runtime_error("ReadXtf(" + path_ + "): byte offset " + std::to_string(offset) +
-                             " (" + field + "): " + what);
+    Throw<std::runtime_error>("ReadXtf(", path_, "): byte offset ", offset, " (", field,
+                              "): ", what);
   }
 
   const uint8_t* At(std::size_t offset) const { return bytes_.data() + offset; }

@@ -1,12 +1,12 @@
 #include "dynamics_client/dynamics/rk4_integrator.h"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
 
 #include "dynamics_client/dynamics/fossen_dynamics.h"
+#include "proto/checks.h"
 #include "proto/frames.h"
 
 namespace bathyray {
@@ -44,11 +44,7 @@ StateVector Derivative(const VehicleModel& model, const Vector6d& tau_B, const S
 void StepRk4(const VehicleModel& model, const Vector6d& tau_B, double dt_s,
              VehicleState* state) {
   if (state == nullptr) throw std::invalid_argument("StepRk4: state must not be null");
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
-    std::ostringstream os;
-    os << "StepRk4: dt_s must be finite and > 0, got " << dt_s;
-    throw std::invalid_argument(os.str());
-  }
+  RequirePositive(dt_s, "StepRk4: dt_s");
   const StateVector x{state->p_WB_W_m,
                       {state->q_WB.w(), state->q_WB.x(), state->q_WB.y(), state->q_WB.z()},
                       state->nu_B};

@@ -23,11 +23,6 @@ namespace {
 constexpr double kUnitVectorTolerance = 1e-6;
 constexpr double kSymmetryTolerance = 1e-9;
 
-template <typename... Parts>
-[[noreturn]] void Fail(const Parts&... parts) {
-  ThrowInvalidArgument(parts...);
-}
-
 std::string Format(const Eigen::Vector3d& v) {
   std::ostringstream os;
   os.precision(10);
@@ -39,28 +34,14 @@ void RequireEmpty(const std::string& error) {
   if (!error.empty()) throw std::invalid_argument(error);
 }
 
-void RequireFinite(double value, std::string_view field) {
-  if (!std::isfinite(value)) Fail(field, " must be finite, got ", value);
-}
-
-void RequirePositive(double value, const std::string& field) {
-  if (!(value > 0.0) || !std::isfinite(value)) Fail(field, " must be finite and > 0, got ", value);
-}
-
-void RequireNonNegative(double value, const std::string& field) {
-  if (!(value >= 0.0) || !std::isfinite(value)) {
-    Fail(field, " must be finite and >= 0, got ", value);
-  }
-}
-
 template <typename Matrix>
 void RequireSymmetric(const Matrix& A, std::string_view field) {
   for (int i = 0; i < A.rows(); ++i) {
     for (int j = i + 1; j < A.cols(); ++j) {
       const double scale = std::max({1.0, std::abs(A(i, j)), std::abs(A(j, i))});
       if (std::abs(A(i, j) - A(j, i)) > kSymmetryTolerance * scale) {
-        Fail(field, " must be symmetric, got (", i, ",", j, ") = ", A(i, j), " but (", j,
-             ",", i, ") = ", A(j, i));
+        ThrowInvalidArgument(field, " must be symmetric, got (", i, ",", j, ") = ", A(i, j),
+                             " but (", j, ",", i, ") = ", A(j, i));
       }
     }
   }
@@ -72,7 +53,8 @@ void RequirePositiveDefinite(const Matrix& A, std::string_view what) {
   const Eigen::LLT<Matrix> llt(A);
   if (llt.info() == Eigen::Success) return;
   const Eigen::SelfAdjointEigenSolver<Matrix> eig(A, Eigen::EigenvaluesOnly);
-  Fail(what, " must be positive definite, got smallest eigenvalue ", eig.eigenvalues()(0));
+  ThrowInvalidArgument(what, " must be positive definite, got smallest eigenvalue ",
+                       eig.eigenvalues()(0));
 }
 
 Matrix6d ReadMatrix6(const v1::Matrix6& m, const std::string& field) {
@@ -84,7 +66,9 @@ Matrix6d ReadDamping(const v1::Matrix6& m, const std::string& field) {
   const Matrix6d D = ReadMatrix6(m, field);
   for (int i = 0; i < 6; ++i) {
     // A negative diagonal feeds energy in: almost always a sign slip in the file.
-    if (D(i, i) < 0.0) Fail(field, " diagonal must be >= 0, got (", i, ",", i, ") = ", D(i, i));
+    if (D(i, i) < 0.0) {
+      ThrowInvalidArgument(field, " diagonal must be >= 0, got (", i, ",", i, ") = ", D(i, i));
+    }
   }
   return D;
 }
@@ -92,11 +76,11 @@ Matrix6d ReadDamping(const v1::Matrix6& m, const std::string& field) {
 Eigen::Matrix3d ReadInertia(const v1::VehicleSpec& spec) {
   const int n = spec.inertia_kgm2_size();
   if (n != 3 && n != 9) {
-    Fail("inertia_kgm2 must have 3 (diagonal) or 9 (row-major) values, got ", n);
+    ThrowInvalidArgument("inertia_kgm2 must have 3 (diagonal) or 9 (row-major) values, got ", n);
   }
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(spec.inertia_kgm2(i))) {
-      Fail("inertia_kgm2[", i, "] must be finite, got ", spec.inertia_kgm2(i));
+      ThrowInvalidArgument("inertia_kgm2[", i, "] must be finite, got ", spec.inertia_kgm2(i));
     }
   }
   Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
@@ -117,7 +101,7 @@ Eigen::Vector3d ReadVector(const v1::Vector3& v, const std::string& field) {
 Eigen::Vector3d ReadUnitVector(const v1::Vector3& v, const std::string& field) {
   const Eigen::Vector3d u = ReadVector(v, field);
   if (std::abs(u.norm() - 1.0) > kUnitVectorTolerance) {
-    Fail(field, " must be a unit vector, got ", Format(u));
+    ThrowInvalidArgument(field, " must be a unit vector, got ", Format(u));
   }
   return u.normalized();
 }
@@ -162,7 +146,7 @@ void ReadThrusterDynamics(const v1::ThrusterSpec& spec, const std::string& path,
       q.speed_commanded = a.speed_commanded();
       if (!q.speed_commanded) {
         if (!(a.k1_per_s() <= 0.0) || !std::isfinite(a.k1_per_s())) {
-          Fail(p, "k1_per_s must be finite and <= 0, got ", a.k1_per_s());
+          ThrowInvalidArgument(p, "k1_per_s must be finite and <= 0, got ", a.k1_per_s());
         }
         RequirePositive(a.k2_radps2_per_v(), p + "k2_radps2_per_v");
         RequirePositive(a.ka_per_kgm2(), p + "ka_per_kgm2");
@@ -172,7 +156,7 @@ void ReadThrusterDynamics(const v1::ThrusterSpec& spec, const std::string& path,
       RequirePositive(a.delta_kg_per_m(), p + "delta_kg_per_m");
       RequirePositive(a.blade_radius_m(), p + "blade_radius_m");
       if (!(a.pitch_angle_rad() > 0.0 && a.pitch_angle_rad() < 0.5 * std::numbers::pi)) {
-        Fail(p, "pitch_angle_rad must be in (0, pi/2), got ", a.pitch_angle_rad());
+        ThrowInvalidArgument(p, "pitch_angle_rad must be in (0, pi/2), got ", a.pitch_angle_rad());
       }
       RequirePositive(a.duct_area_m2(), p + "duct_area_m2");
       RequirePositive(a.lift_coeff_max(), p + "lift_coeff_max");
@@ -194,34 +178,40 @@ void ReadThrusterDynamics(const v1::ThrusterSpec& spec, const std::string& path,
       t->kind = ThrusterKind::kLookupTable;
       const auto& l = spec.lookup_table();
       const std::string p = path + ".lookup_table.";
-      if (l.command_size() < 2) Fail(p, "command must have at least 2 values, got ", l.command_size());
+      if (l.command_size() < 2) {
+        ThrowInvalidArgument(p, "command must have at least 2 values, got ", l.command_size());
+      }
       if (l.thrust_n_size() != l.command_size()) {
-        Fail(p, "thrust_n must have as many values as command (", l.command_size(), "), got ",
-             l.thrust_n_size());
+        ThrowInvalidArgument(p, "thrust_n must have as many values as command (", l.command_size(),
+                             "), got ", l.thrust_n_size());
       }
       if (l.torque_nm_size() != 0 && l.torque_nm_size() != l.command_size()) {
-        Fail(p, "torque_nm must be empty or have as many values as command (", l.command_size(),
-             "), got ", l.torque_nm_size());
+        ThrowInvalidArgument(p, "torque_nm must be empty or have as many values as command (",
+                             l.command_size(), "), got ", l.torque_nm_size());
       }
       for (int i = 0; i < l.command_size(); ++i) {
-        if (!std::isfinite(l.command(i))) Fail(p, "command[", i, "] must be finite, got ", l.command(i));
+        if (!std::isfinite(l.command(i))) {
+          ThrowInvalidArgument(p, "command[", i, "] must be finite, got ", l.command(i));
+        }
         if (!std::isfinite(l.thrust_n(i))) {
-          Fail(p, "thrust_n[", i, "] must be finite, got ", l.thrust_n(i));
+          ThrowInvalidArgument(p, "thrust_n[", i, "] must be finite, got ", l.thrust_n(i));
         }
         if (l.torque_nm_size() != 0 && !std::isfinite(l.torque_nm(i))) {
-          Fail(p, "torque_nm[", i, "] must be finite, got ", l.torque_nm(i));
+          ThrowInvalidArgument(p, "torque_nm[", i, "] must be finite, got ", l.torque_nm(i));
         }
         if (i > 0 && !(l.command(i) > l.command(i - 1))) {
-          Fail(p, "command must be strictly increasing, got command[", i, "] = ", l.command(i),
-               " after ", l.command(i - 1));
+          ThrowInvalidArgument(p, "command must be strictly increasing, got command[", i,
+                               "] = ", l.command(i), " after ", l.command(i - 1));
         }
       }
       t->lookup_table.command.assign(l.command().begin(), l.command().end());
       t->lookup_table.thrust_n.assign(l.thrust_n().begin(), l.thrust_n().end());
       t->lookup_table.torque_nm.assign(l.torque_nm().begin(), l.torque_nm().end());
       if (l.torque_nm_size() != 0 && t->torque_axis_body == Eigen::Vector3d::Zero()) {
-        Fail(path, ".torque_axis_body must be a unit vector (lookup_table.torque_nm is given), "
-             "got (0, 0, 0)");
+        ThrowInvalidArgument(
+            path,
+            ".torque_axis_body must be a unit vector (lookup_table.torque_nm is given), "
+            "got (0, 0, 0)");
       }
       break;
     }
@@ -233,9 +223,10 @@ void ReadThrusterDynamics(const v1::ThrusterSpec& spec, const std::string& path,
     const std::string p = path + ".dc_motor.";
     if (t->kind == ThrusterKind::kDynamicModel1 ||
         (t->kind == ThrusterKind::kAxialFlow && !t->axial_flow.speed_commanded)) {
-      Fail(path, ".dc_motor cannot drive ",
-           t->kind == ThrusterKind::kDynamicModel1 ? "dynamic_model1" : "a model-2 axial_flow",
-           " (it has its own motor equation)");
+      ThrowInvalidArgument(
+          path, ".dc_motor cannot drive ",
+          t->kind == ThrusterKind::kDynamicModel1 ? "dynamic_model1" : "a model-2 axial_flow",
+          " (it has its own motor equation)");
     }
     const auto& m = spec.dc_motor();
     RequirePositive(m.inertia_kgm2(), p + "inertia_kgm2");
@@ -255,20 +246,21 @@ void ReadThrusterDynamics(const v1::ThrusterSpec& spec, const std::string& path,
   if (t->speed_time_constant_s > 0.0 &&
       (t->has_dc_motor || t->kind == ThrusterKind::kDynamicModel1 ||
        (t->kind == ThrusterKind::kAxialFlow && !t->axial_flow.speed_commanded))) {
-    Fail(path, ".speed_time_constant_s must be 0 for a thruster with its own motor dynamics, got ",
-         t->speed_time_constant_s);
+    ThrowInvalidArgument(
+        path, ".speed_time_constant_s must be 0 for a thruster with its own motor dynamics, got ",
+        t->speed_time_constant_s);
   }
 }
 
 FinModel ReadFin(const v1::FinSpec& spec, const std::string& path) {
   FinModel f;
   f.name = spec.name();
-  if (f.name.empty()) Fail(path, ".name must not be empty");
+  if (f.name.empty()) ThrowInvalidArgument(path, ".name must not be empty");
   f.position_body_m = ReadVector(spec.position_body_m(), path + ".position_body_m");
   f.lift_direction_body = ReadUnitVector(spec.lift_direction_body(), path + ".lift_direction_body");
   if (std::abs(f.lift_direction_body.x()) > 1e-6) {
-    Fail(path, ".lift_direction_body must be perpendicular to body x, got ",
-         Format(f.lift_direction_body));
+    ThrowInvalidArgument(path, ".lift_direction_body must be perpendicular to body x, got ",
+                         Format(f.lift_direction_body));
   }
   RequirePositive(spec.area_m2(), path + ".area_m2");
   RequirePositive(spec.lift_slope_per_rad(), path + ".lift_slope_per_rad");
@@ -277,8 +269,9 @@ FinModel ReadFin(const v1::FinSpec& spec, const std::string& path) {
   RequireNonNegative(spec.max_rate_radps(), path + ".max_rate_radps");
   RequireNonNegative(spec.time_constant_s(), path + ".time_constant_s");
   if (spec.time_constant_s() == 0.0 && spec.max_rate_radps() != 0.0) {
-    Fail(path, ".max_rate_radps must be 0 when time_constant_s is 0 (instant fin), got ",
-         spec.max_rate_radps());
+    ThrowInvalidArgument(path,
+                         ".max_rate_radps must be 0 when time_constant_s is 0 (instant fin), got ",
+                         spec.max_rate_radps());
   }
   f.area_m2 = spec.area_m2();
   f.lift_slope_per_rad = spec.lift_slope_per_rad();
@@ -292,22 +285,22 @@ FinModel ReadFin(const v1::FinSpec& spec, const std::string& path) {
 ThrusterModel ReadThruster(const v1::ThrusterSpec& spec, const std::string& path) {
   ThrusterModel t;
   t.name = spec.name();
-  if (t.name.empty()) Fail(path, ".name must not be empty");
+  if (t.name.empty()) ThrowInvalidArgument(path, ".name must not be empty");
   t.position_body_m = ReadVector(spec.position_body_m(), path + ".position_body_m");
   t.direction_body = ReadUnitVector(spec.direction_body(), path + ".direction_body");
 
   t.thrust_coeff_forward_n_per_rpm2 = spec.thrust_coeff_forward_n_per_rpm2();
   if (!(t.thrust_coeff_forward_n_per_rpm2 > 0.0) ||
       !std::isfinite(t.thrust_coeff_forward_n_per_rpm2)) {
-    Fail(path, ".thrust_coeff_forward_n_per_rpm2 must be finite and > 0, got ",
-         t.thrust_coeff_forward_n_per_rpm2);
+    ThrowInvalidArgument(path, ".thrust_coeff_forward_n_per_rpm2 must be finite and > 0, got ",
+                         t.thrust_coeff_forward_n_per_rpm2);
   }
   // A thruster that does not reverse is legal; its sense is set by direction_body.
   t.thrust_coeff_backward_n_per_rpm2 = spec.thrust_coeff_backward_n_per_rpm2();
   if (!(t.thrust_coeff_backward_n_per_rpm2 >= 0.0) ||
       !std::isfinite(t.thrust_coeff_backward_n_per_rpm2)) {
-    Fail(path, ".thrust_coeff_backward_n_per_rpm2 must be finite and >= 0, got ",
-         t.thrust_coeff_backward_n_per_rpm2);
+    ThrowInvalidArgument(path, ".thrust_coeff_backward_n_per_rpm2 must be finite and >= 0, got ",
+                         t.thrust_coeff_backward_n_per_rpm2);
   }
 
   // Torque coefficients carry the propeller's sense of rotation, so any sign is valid.
@@ -323,15 +316,16 @@ ThrusterModel ReadThruster(const v1::ThrusterSpec& spec, const std::string& path
       t.torque_coeff_forward_nm_per_rpm2 != 0.0 || t.torque_coeff_backward_nm_per_rpm2 != 0.0;
   if (has_torque || axis != Eigen::Vector3d::Zero()) {
     if (std::abs(axis.norm() - 1.0) > kUnitVectorTolerance) {
-      Fail(axis_field, " must be a unit vector",
-           has_torque ? " (the torque coefficients are non-zero)" : "", ", got ", Format(axis));
+      ThrowInvalidArgument(axis_field, " must be a unit vector",
+                           has_torque ? " (the torque coefficients are non-zero)" : "", ", got ",
+                           Format(axis));
     }
     t.torque_axis_body = axis.normalized();
   }
 
   t.max_rpm = spec.max_rpm();
   if (!(t.max_rpm >= 0.0) || !std::isfinite(t.max_rpm)) {
-    Fail(path, ".max_rpm must be finite and >= 0 (0 = unlimited), got ", t.max_rpm);
+    ThrowInvalidArgument(path, ".max_rpm must be finite and >= 0 (0 = unlimited), got ", t.max_rpm);
   }
   ReadThrusterDynamics(spec, path, &t);
   return t;
@@ -349,7 +343,8 @@ void ReadNamedList(const google::protobuf::RepeatedPtrField<Spec>& specs, const 
     Model element = read(specs.Get(i), path);
     const auto [it, inserted] = index_by_name.emplace(element.name, i);
     if (!inserted) {
-      Fail(path, ".name \"", element.name, "\" duplicates ", list, "[", it->second, "].name");
+      ThrowInvalidArgument(path, ".name \"", element.name, "\" duplicates ", list, "[", it->second,
+                           "].name");
     }
     out->push_back(std::move(element));
   }
@@ -360,7 +355,7 @@ void ReadNamedList(const google::protobuf::RepeatedPtrField<Spec>& specs, const 
 VehicleModel MakeVehicleModel(const v1::VehicleSpec& spec) {
   VehicleModel model;
   model.name = spec.name();
-  if (model.name.empty()) Fail("name must not be empty");
+  if (model.name.empty()) ThrowInvalidArgument("name must not be empty");
 
   model.r_bg_body_m = ReadVector(spec.center_of_gravity_body_m(), "center_of_gravity_body_m");
   model.r_bb_body_m = ReadVector(spec.center_of_buoyancy_body_m(), "center_of_buoyancy_body_m");
@@ -373,8 +368,8 @@ VehicleModel MakeVehicleModel(const v1::VehicleSpec& spec) {
     RequirePositive(h.length_m(), "hull.length_m");
     RequirePositive(h.diameter_m(), "hull.diameter_m");
     if (!(h.length_m() > h.diameter_m())) {
-      Fail("hull.length_m must be > hull.diameter_m (a slender hull), got ", h.length_m(),
-           " and ", h.diameter_m());
+      ThrowInvalidArgument("hull.length_m must be > hull.diameter_m (a slender hull), got ",
+                           h.length_m(), " and ", h.diameter_m());
     }
     model.hull.length_m = h.length_m();
     model.hull.diameter_m = h.diameter_m();
@@ -398,8 +393,9 @@ VehicleModel MakeVehicleModel(const v1::VehicleSpec& spec) {
                           : spec.buoyancy_n() != 0.0             ? "buoyancy_n"
                                                                  : nullptr;
       if (given != nullptr) {
-        Fail(given, " must be left out with hull.spheroid_mass_properties (it is computed "
-             "from the hull)");
+        ThrowInvalidArgument(given,
+                             " must be left out with hull.spheroid_mass_properties (it is computed "
+                             "from the hull)");
       }
       RequirePositive(h.spheroid_density_kgpm3(), "hull.spheroid_density_kgpm3");
       RequirePositive(h.gravity_mps2(), "hull.gravity_mps2");
@@ -418,16 +414,16 @@ VehicleModel MakeVehicleModel(const v1::VehicleSpec& spec) {
   if (!spheroid) {
     model.mass_kg = spec.mass_kg();
     if (!(model.mass_kg > 0.0) || !std::isfinite(model.mass_kg)) {
-      Fail("mass_kg must be finite and > 0, got ", model.mass_kg);
+      ThrowInvalidArgument("mass_kg must be finite and > 0, got ", model.mass_kg);
     }
     model.inertia_kgm2 = ReadInertia(spec);
     model.weight_n = spec.weight_n();
     if (!(model.weight_n > 0.0) || !std::isfinite(model.weight_n)) {
-      Fail("weight_n must be finite and > 0, got ", model.weight_n);
+      ThrowInvalidArgument("weight_n must be finite and > 0, got ", model.weight_n);
     }
     model.buoyancy_n = spec.buoyancy_n();
     if (!(model.buoyancy_n >= 0.0) || !std::isfinite(model.buoyancy_n)) {
-      Fail("buoyancy_n must be finite and >= 0, got ", model.buoyancy_n);
+      ThrowInvalidArgument("buoyancy_n must be finite and >= 0, got ", model.buoyancy_n);
     }
   }
 
@@ -482,8 +478,11 @@ VehicleModel MakeVehicleModel(const v1::VehicleSpec& spec) {
       RequireNonNegative(zetas[k], field);
       if (zetas[k] == 0.0) continue;
       if (!(metacentric_nm > 0.0)) {
-        Fail(field, " needs the centre of gravity below the centre of buoyancy (z_g > z_b), got "
-             "z_g = ", model.r_bg_body_m.z(), ", z_b = ", model.r_bb_body_m.z());
+        ThrowInvalidArgument(
+            field,
+            " needs the centre of gravity below the centre of buoyancy (z_g > z_b), got "
+            "z_g = ",
+            model.r_bg_body_m.z(), ", z_b = ", model.r_bb_body_m.z());
       }
       const int row = 3 + k;
       const double omega_n = std::sqrt(metacentric_nm / model.M(row, row));

@@ -20,11 +20,6 @@ namespace {
 
 constexpr int kRigidStates = 13;
 
-template <typename... Parts>
-[[noreturn]] void Fail(const Parts&... parts) {
-  ThrowInvalidArgument(parts...);
-}
-
 Eigen::Quaterniond QuaternionOf(const Eigen::VectorXd& x) {
   return Eigen::Quaterniond(x(3), x(4), x(5), x(6));
 }
@@ -42,11 +37,11 @@ VehiclePlant::VehiclePlant(const VehicleModel& model, const EnvironmentModel& en
       state_(initial) {
   if (!initial.p_WB_W_m.allFinite() || !initial.nu_B.allFinite() ||
       !initial.q_WB.coeffs().allFinite()) {
-    Fail("VehiclePlant: the initial state must be finite");
+    ThrowInvalidArgument("VehiclePlant: the initial state must be finite");
   }
   if (std::abs(initial.q_WB.norm() - 1.0) > 1e-6) {
-    Fail("VehiclePlant: the initial q_WB must be a unit quaternion, got norm ",
-         initial.q_WB.norm());
+    ThrowInvalidArgument("VehiclePlant: the initial q_WB must be a unit quaternion, got norm ",
+                         initial.q_WB.norm());
   }
   state_.q_WB.normalize();
   int offset = kRigidStates;
@@ -175,13 +170,11 @@ void VehiclePlant::StepKinematic(const Vector6d& nu_B, double dt_s) {
 
 void VehiclePlant::Step(const ActuatorCommands& commands, double dt_s) {
   const VehicleModel& model = *model_;
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
-    Fail("VehiclePlant::Step: dt_s must be finite and > 0, got ", dt_s);
-  }
+  RequirePositive(dt_s, "VehiclePlant::Step: dt_s");
   if (model.kinematic_only) {
     if (!commands.body_velocity_B.allFinite()) {
-      Fail("VehiclePlant::Step: commands.body_velocity_B must be finite (vehicle ", model.name,
-           ")");
+      ThrowInvalidArgument("VehiclePlant::Step: commands.body_velocity_B must be finite (vehicle ",
+                           model.name, ")");
     }
     StepKinematic(commands.body_velocity_B, dt_s);
     current_.Step(dt_s);
@@ -189,24 +182,24 @@ void VehiclePlant::Step(const ActuatorCommands& commands, double dt_s) {
     return;
   }
   if (commands.thruster.size() != model.thrusters.size()) {
-    Fail("VehiclePlant::Step: commands.thruster must have ", model.thrusters.size(),
-         " values (vehicle ", model.name, "), got ", commands.thruster.size());
+    ThrowInvalidArgument("VehiclePlant::Step: commands.thruster must have ", model.thrusters.size(),
+                         " values (vehicle ", model.name, "), got ", commands.thruster.size());
   }
   if (commands.fin_angle_rad.size() != model.fins.size()) {
-    Fail("VehiclePlant::Step: commands.fin_angle_rad must have ", model.fins.size(),
-         " values (vehicle ", model.name, "), got ", commands.fin_angle_rad.size());
+    ThrowInvalidArgument("VehiclePlant::Step: commands.fin_angle_rad must have ", model.fins.size(),
+                         " values (vehicle ", model.name, "), got ", commands.fin_angle_rad.size());
   }
   for (std::size_t i = 0; i < model.thrusters.size(); ++i) {
     if (!std::isfinite(commands.thruster[i])) {
-      Fail("VehiclePlant::Step: commands.thruster[", i, "] (", model.thrusters[i].name,
-           ") must be finite, got ", commands.thruster[i]);
+      ThrowInvalidArgument("VehiclePlant::Step: commands.thruster[", i, "] (",
+                           model.thrusters[i].name, ") must be finite, got ", commands.thruster[i]);
     }
     command_thruster_[i] = SaturateThrusterCommand(model.thrusters[i], commands.thruster[i]);
   }
   for (std::size_t j = 0; j < model.fins.size(); ++j) {
     if (!std::isfinite(commands.fin_angle_rad[j])) {
-      Fail("VehiclePlant::Step: commands.fin_angle_rad[", j, "] (", model.fins[j].name,
-           ") must be finite, got ", commands.fin_angle_rad[j]);
+      ThrowInvalidArgument("VehiclePlant::Step: commands.fin_angle_rad[", j, "] (",
+                           model.fins[j].name, ") must be finite, got ", commands.fin_angle_rad[j]);
     }
     command_fin_rad_[j] = SaturateFinAngle(model.fins[j], commands.fin_angle_rad[j]);
     if (model.fins[j].time_constant_s == 0.0) {
@@ -268,10 +261,9 @@ void VehiclePlant::SetThrusterEfficiency(std::size_t thruster_index, double effi
        << model_->name << " has " << efficiency_.size() << " thrusters)";
     throw std::out_of_range(os.str());
   }
-  if (!(efficiency >= 0.0 && efficiency <= 1.0)) {
-    Fail("SetThrusterEfficiency: efficiency of thruster ", model_->thrusters[thruster_index].name,
-         " must be in [0, 1], got ", efficiency);
-  }
+  RequireInRange(
+      efficiency, 0.0, 1.0,
+      "SetThrusterEfficiency: efficiency of thruster " + model_->thrusters[thruster_index].name);
   efficiency_[thruster_index] = efficiency;
 }
 

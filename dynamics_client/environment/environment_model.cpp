@@ -1,73 +1,56 @@
 #include "dynamics_client/environment/environment_model.h"
 
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "proto/checks.h"
+#include "proto/units.h"
 
 namespace bathyray {
-namespace {
-
-template <typename... Parts>
-[[noreturn]] void Fail(const Parts&... parts) {
-  ThrowInvalidArgument(parts...);
-}
-
-double NonNegative(double value, const std::string& field) {
-  if (!(value >= 0.0) || !std::isfinite(value)) Fail(field, " must be finite and >= 0, got ", value);
-  return value;
-}
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
-}  // namespace
 
 EnvironmentModel MakeEnvironmentModel(const v1::EnvironmentSpec& spec) {
   EnvironmentModel env;
   const double rho = spec.water_density_kgpm3();
   if (rho != 0.0) {
     if (!(rho > 900.0 && rho <= 1100.0)) {
-      Fail("water_density_kgpm3 must be 0 (1026) or in (900, 1100], got ", rho);
+      ThrowInvalidArgument("water_density_kgpm3 must be 0 (1026) or in (900, 1100], got ", rho);
     }
     env.water_density_kgpm3 = rho;
   }
   const v1::CurrentSpec& c = spec.current();
   CurrentModel& m = env.current;
-  m.speed_mps = NonNegative(c.speed_mps(), "current.speed_mps");
-  if (!std::isfinite(c.direction_deg())) {
-    Fail("current.direction_deg must be finite, got ", c.direction_deg());
-  }
-  m.direction_rad = c.direction_deg() * kRadPerDeg;
-  m.speed_mu_per_s = NonNegative(c.speed_mu_per_s(), "current.speed_mu_per_s");
+  m.speed_mps = RequireNonNegative(c.speed_mps(), "current.speed_mps");
+  m.direction_rad = RequireFinite(c.direction_deg(), "current.direction_deg") * kDegToRad;
+  m.speed_mu_per_s = RequireNonNegative(c.speed_mu_per_s(), "current.speed_mu_per_s");
   m.speed_sigma_mps_per_sqrt_s =
-      NonNegative(c.speed_sigma_mps_per_sqrt_s(), "current.speed_sigma_mps_per_sqrt_s");
-  m.speed_min_mps = NonNegative(c.speed_min_mps(), "current.speed_min_mps");
-  m.speed_max_mps = NonNegative(c.speed_max_mps(), "current.speed_max_mps");
+      RequireNonNegative(c.speed_sigma_mps_per_sqrt_s(), "current.speed_sigma_mps_per_sqrt_s");
+  m.speed_min_mps = RequireNonNegative(c.speed_min_mps(), "current.speed_min_mps");
+  m.speed_max_mps = RequireNonNegative(c.speed_max_mps(), "current.speed_max_mps");
   if (m.speed_max_mps != 0.0 && !(m.speed_max_mps > m.speed_min_mps)) {
-    Fail("current.speed_max_mps must be 0 (unbounded) or > speed_min_mps (", m.speed_min_mps,
-         "), got ", m.speed_max_mps);
+    ThrowInvalidArgument("current.speed_max_mps must be 0 (unbounded) or > speed_min_mps (",
+                         m.speed_min_mps, "), got ", m.speed_max_mps);
   }
   if (m.speed_mps < m.speed_min_mps ||
       (m.speed_max_mps != 0.0 && m.speed_mps > m.speed_max_mps)) {
-    Fail("current.speed_mps must be within [speed_min_mps, speed_max_mps] = [", m.speed_min_mps,
-         ", ", m.speed_max_mps, "], got ", m.speed_mps);
+    ThrowInvalidArgument("current.speed_mps must be within [speed_min_mps, speed_max_mps] = [",
+                         m.speed_min_mps, ", ", m.speed_max_mps, "], got ", m.speed_mps);
   }
-  m.direction_mu_per_s = NonNegative(c.direction_mu_per_s(), "current.direction_mu_per_s");
-  m.direction_sigma_rad_per_sqrt_s =
-      NonNegative(c.direction_sigma_deg_per_sqrt_s(), "current.direction_sigma_deg_per_sqrt_s") *
-      kRadPerDeg;
+  m.direction_mu_per_s = RequireNonNegative(c.direction_mu_per_s(), "current.direction_mu_per_s");
+  m.direction_sigma_rad_per_sqrt_s = RequireNonNegative(c.direction_sigma_deg_per_sqrt_s(),
+                                                        "current.direction_sigma_deg_per_sqrt_s") *
+                                     kDegToRad;
   for (int i = 0; i < c.profile_size(); ++i) {
     const std::string path = "current.profile[" + std::to_string(i) + "]";
     const double depth = c.profile(i).depth_m();
-    if (!std::isfinite(depth)) Fail(path, ".depth_m must be finite, got ", depth);
+    RequireFinite(depth, path + ".depth_m");
     if (i > 0 && !(depth > c.profile(i - 1).depth_m())) {
-      Fail(path, ".depth_m must be greater than the previous depth (", c.profile(i - 1).depth_m(),
-           "), got ", depth);
+      ThrowInvalidArgument(path, ".depth_m must be greater than the previous depth (",
+                           c.profile(i - 1).depth_m(), "), got ", depth);
     }
-    m.profile.push_back({depth, NonNegative(c.profile(i).speed_factor(), path + ".speed_factor")});
+    m.profile.push_back(
+        {depth, RequireNonNegative(c.profile(i).speed_factor(), path + ".speed_factor")});
   }
   return env;
 }

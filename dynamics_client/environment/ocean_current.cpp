@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+
+#include "proto/checks.h"
 
 namespace bathyray {
 namespace {
@@ -23,11 +24,7 @@ OceanCurrent::OceanCurrent(const CurrentModel& model, uint64_t seed)
     : model_(&model), rng_(MixSeed(seed, 0x0CEA4C022E47ull)) {}
 
 void OceanCurrent::Step(double dt_s) {
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
-    std::ostringstream os;
-    os << "OceanCurrent::Step: dt_s must be finite and > 0, got " << dt_s;
-    throw std::invalid_argument(os.str());
-  }
+  RequirePositive(dt_s, "OceanCurrent::Step: dt_s");
   const CurrentModel& m = *model_;
   speed_deviation_mps_ = GaussMarkovStep(speed_deviation_mps_, m.speed_mu_per_s,
                                          m.speed_sigma_mps_per_sqrt_s, dt_s, &rng_);

@@ -2,23 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "dynamics_client/dynamics/fossen_dynamics.h"
-#include "dynamics_client/guidance/field_checks.h"
+#include "proto/checks.h"
+#include "proto/units.h"
 
 namespace bathyray {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kZeta = 1.0;
 
 double OrDefault(double value, double fallback) { return value != 0.0 ? value : fallback; }
-
-using guidance_checks::RequireNonNegative;
 
 // d(HydrodynamicForce_row)/d(nu_col) at surge speed U, by central differences.
 double HydroDerivative(const VehicleModel& model, double speed_mps, int row, int col,

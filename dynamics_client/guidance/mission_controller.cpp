@@ -10,10 +10,10 @@
 #include "dynamics_client/actuators/thruster.h"
 #include "dynamics_client/dynamics/fossen_dynamics.h"
 #include "dynamics_client/dynamics/vehicle_plant.h"
-#include "dynamics_client/guidance/field_checks.h"
 #include "dynamics_client/guidance/los_guidance.h"
 #include "dynamics_client/guidance/survey_pattern.h"
 #include "dynamics_client/guidance/thrust_allocator.h"
+#include "proto/checks.h"
 #include "proto/frames.h"
 
 namespace bathyray {
@@ -22,11 +22,6 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A fin or thruster with less than this share of its effect on the axis is not counted.
 constexpr double kAxisShare = 0.9;
-
-using guidance_checks::FailValue;
-using guidance_checks::RequireFinite;
-using guidance_checks::RequireNonNegative;
-using guidance_checks::RequirePositive;
 
 // Reads a oneof vertical reference (depth >= 0 or altitude > 0) into *out; returns false
 // when neither is set.
@@ -350,10 +345,7 @@ MissionController::MissionController(const v1::MissionSpec& mission, const Vehic
   m.water_density_kgpm3 = water_density_kgpm3;
   m.ValidateAndExpand(mission, prefix);
   const v1::AutopilotSpec& spec = mission.autopilot();
-  if (!std::isfinite(spec.assumed_max_rpm()) || spec.assumed_max_rpm() < 0.0) {
-    FailValue(prefix + ".autopilot.assumed_max_rpm", " must be finite and >= 0, got ",
-              spec.assumed_max_rpm());
-  }
+  RequireNonNegative(spec.assumed_max_rpm(), prefix + ".autopilot.assumed_max_rpm");
   m.FindAuthority(prefix, spec.assumed_max_rpm() > 0.0 ? spec.assumed_max_rpm() : 1500.0);
   m.gains = MakeAutopilotGains(spec, model, m.authority, water_density_kgpm3,
                                prefix + ".autopilot");
@@ -385,9 +377,7 @@ void MissionController::Update(double t_s, double dt_s, const VehicleState& nav,
                                double altitude_m, ActuatorCommands* commands) {
   (void)t_s;
   if (commands == nullptr) throw std::invalid_argument("MissionController::Update: commands is null");
-  if (!std::isfinite(dt_s) || dt_s <= 0.0) {
-    FailValue("MissionController::Update: dt_s", " must be finite and > 0, got ", dt_s);
-  }
+  RequirePositive(dt_s, "MissionController::Update: dt_s");
   Impl& m = *impl_;
   const VehicleModel& model = *m.model;
   const RollPitchYaw rpy = RollPitchYawFromQuaternion(nav.q_WB);

@@ -5,27 +5,19 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "proto/checks.h"
 
 namespace bathyray {
-namespace {
-
-void RequireFiniteNonNegative(double value, std::string_view field, std::string_view name) {
-  if (!std::isfinite(value) || value < 0.0) {
-    std::ostringstream message;
-    message << field << "." << name << " must be finite and >= 0, got " << value;
-    throw std::invalid_argument(message.str());
-  }
-}
-
-}  // namespace
 
 void ValidatePidGains(const PidGains& gains, std::string_view field) {
-  RequireFiniteNonNegative(gains.kp, field, "kp");
-  RequireFiniteNonNegative(gains.ki, field, "ki");
-  RequireFiniteNonNegative(gains.kd, field, "kd");
-  RequireFiniteNonNegative(gains.back_calculation_gain_per_s, field,
-                           "back_calculation_gain_per_s");
-  RequireFiniteNonNegative(gains.derivative_filter_s, field, "derivative_filter_s");
+  const std::string prefix(field);
+  RequireNonNegative(gains.kp, prefix + ".kp");
+  RequireNonNegative(gains.ki, prefix + ".ki");
+  RequireNonNegative(gains.kd, prefix + ".kd");
+  RequireNonNegative(gains.back_calculation_gain_per_s, prefix + ".back_calculation_gain_per_s");
+  RequireNonNegative(gains.derivative_filter_s, prefix + ".derivative_filter_s");
   if (std::isnan(gains.output_min) || std::isnan(gains.output_max) ||
       gains.output_min > gains.output_max) {
     std::ostringstream message;

@@ -1,7 +1,5 @@
 #include "dynamics_client/guidance/survey_pattern.h"
 
-#include "dynamics_client/guidance/field_checks.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,18 +8,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "proto/checks.h"
+#include "proto/units.h"
+
 namespace bathyray {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-using guidance_checks::RequireFinite;
-using guidance_checks::RequireNonNegative;
-using guidance_checks::RequirePositive;
-
-[[noreturn]] void Fail(std::string_view field, const std::string& what) {
-  throw std::invalid_argument(std::string(field) + what);
-}
 
 double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
@@ -43,7 +34,7 @@ void ValidateConvex(const std::vector<Eigen::Vector2d>& vertices, const std::str
       std::ostringstream message;
       message << ".vertices[" << (i + 1) % n << "] repeats vertices[" << i << "] ("
               << vertices[i].x() << ", " << vertices[i].y() << ")";
-      Fail(field, message.str());
+      ThrowInvalidArgument(field, message.str());
     }
     twice_area += Cross2(vertices[i], vertices[(i + 1) % n]);
     const double cross = Cross2(edge, next);
@@ -56,18 +47,18 @@ void ValidateConvex(const std::vector<Eigen::Vector2d>& vertices, const std::str
       message << ".vertices: the polygon is not convex (reflex corner at vertices["
               << (i + 1) % n << "] = (" << vertices[(i + 1) % n].x() << ", "
               << vertices[(i + 1) % n].y() << "))";
-      Fail(field, message.str());
+      ThrowInvalidArgument(field, message.str());
     }
     sign = s;
   }
   if (sign == 0 || std::abs(twice_area) <= length_tolerance_m * length_tolerance_m) {
-    Fail(field, ".vertices: the polygon has zero area");
+    ThrowInvalidArgument(field, ".vertices: the polygon has zero area");
   }
   if (std::abs(std::abs(turning_rad) - 2.0 * std::numbers::pi) > 1e-6) {
     std::ostringstream message;
     message << ".vertices: the outline crosses itself (total turning "
             << turning_rad / (2.0 * std::numbers::pi) << " turns)";
-    Fail(field, message.str());
+    ThrowInvalidArgument(field, message.str());
   }
 }
 
@@ -132,8 +123,8 @@ SurveyPattern MakeLawnmowerPattern(const v1::SurveyMission& survey, std::string_
       const std::string f = base + ".polygon";
       RequireFinite(polygon.line_heading_deg(), f + ".line_heading_deg");
       if (polygon.vertices_size() < 3) {
-        Fail(f, ".vertices needs at least 3 vertices, got " +
-                    std::to_string(polygon.vertices_size()));
+        ThrowInvalidArgument(f, ".vertices needs at least 3 vertices, got ",
+                             polygon.vertices_size());
       }
       for (int i = 0; i < polygon.vertices_size(); ++i) {
         const std::string fv = f + ".vertices[" + std::to_string(i) + "]";
@@ -147,7 +138,7 @@ SurveyPattern MakeLawnmowerPattern(const v1::SurveyMission& survey, std::string_
       break;
     }
     default:
-      Fail(base, ": no area given (set rectangle or polygon)");
+      ThrowInvalidArgument(base, ": no area given (set rectangle or polygon)");
   }
   RequirePositive(survey.line_spacing_m(), base + ".line_spacing_m");
   RequireNonNegative(survey.line_extension_m(), base + ".line_extension_m");
@@ -173,7 +164,7 @@ SurveyPattern MakeLawnmowerPattern(const v1::SurveyMission& survey, std::string_
     std::ostringstream message;
     message << ".line_spacing_m " << spacing_m << " gives " << line_estimate
             << " lines over a width of " << width_m << " m (at most " << kMaxSurveyLines << ")";
-    Fail(base, message.str());
+    ThrowInvalidArgument(base, message.str());
   }
   const int line_count = std::max(1, static_cast<int>(line_estimate));
   const double first_c = c_min + 0.5 * (width_m - (line_count - 1) * spacing_m);

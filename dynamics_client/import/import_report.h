@@ -4,8 +4,11 @@
 // written to DIR/import_report.txt. Nothing is dropped without a note.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "proto/checks.h"
 
 namespace bathyray {
 
@@ -43,6 +46,13 @@ class ImportReport {
 
 // "file:line" (or "file" when line is 0), the prefix of import errors and notes.
 std::string SourceLocation(const std::string& file, int line);
+
+// Throws std::runtime_error "FILE:LINE: " and the parts (streamed as Throw in
+// proto/checks.h streams them), the form of every import error.
+template <typename... Parts>
+[[noreturn]] void ThrowImportError(const std::string& file, int line, const Parts&... parts) {
+  Throw<std::runtime_error>(SourceLocation(file, line), ": ", parts...);
+}
 
 // 's' in single quotes, for messages.
 std::string Quoted(const std::string& s);

@@ -92,8 +92,8 @@ ResolvedFile ReadReferencedFile(const std::string& base_dir, const std::string& 
       }
     }
     if (!ok || !std::filesystem::is_regular_file(found)) {
-      throw std::runtime_error(SourceLocation(referrer, line) + ": " + field + ": no file '" +
-                               name + "' (looked in " + base.string() + ")");
+      ThrowImportError(referrer, line, field, ": no file '", name, "' (looked in ", base.string(),
+                       ")");
     }
     report->Assume(referrer, line, field,
                    Quoted(name) + " found as '" + found.string() + "' (names compared ignoring case)");

@@ -1,25 +1,14 @@
 #include "dynamics_client/import/mesh_export.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "proto/number_text.h"
+
 namespace bathyray {
-
-std::string ExactNumber(double value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
-
-std::string ExactNumber(float value) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
 
 TriangleMesh TransformedMesh(const TriangleMesh& mesh, const Eigen::Matrix3d& R, double scale) {
   TriangleMesh out;

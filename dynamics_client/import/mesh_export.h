@@ -35,9 +35,4 @@ ElevationGrid RasteriseTopography(const TriangleMesh& mesh_W, double cell_size_m
 // The grid as an ESRI ASCII grid (xllcorner/yllcorner, NODATA_value for NaN cells).
 std::string EsriAsciiText(const ElevationGrid& grid);
 
-// Shortest decimal text that reads back as exactly this double.
-std::string ExactNumber(double value);
-// The same for a float (shortest text that reads back as this float).
-std::string ExactNumber(float value);
-
 }  // namespace bathyray

@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <map>
-#include <sstream>
+#include <numbers>
 #include <stdexcept>
 
 #include <Eigen/Core>
@@ -10,23 +10,14 @@
 
 #include "dynamics_client/dynamics/skew.h"
 #include "dynamics_client/dynamics/vehicle_model.h"
+#include "dynamics_client/import/import_report.h"
 #include "dynamics_client/import/neptune_text.h"
+#include "proto/number_text.h"
 
 namespace bathyray {
 namespace {
 
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
-
-[[noreturn]] void Fail(const std::string& file, int line, const std::string& message) {
-  throw std::runtime_error(SourceLocation(file, line) + ": " + message);
-}
-
-std::string Num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 Matrix6 ReadMatrix(const NeptuneEntry& e, const std::string& file) {
   const std::vector<double> v = NeptuneNumbers(e, 36, file);
@@ -84,27 +75,31 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
     CheckNeptuneKey(e, {"Mf", "Mb", "DLf", "DLb", "DQf", "DQb", "b", "bc", "w", "gc", "motor"},
                     "a .DYN file", file);
     if (e.key == "motor") {
-      if (!e.has_block) Fail(file, e.line, "motor: needs a block 'motor <NAME><...>'");
+      if (!e.has_block) ThrowImportError(file, e.line, "motor: needs a block 'motor <NAME><...>'");
       Motor m;
       m.name = NeptuneWord(e, file);
       m.line = e.line;
       for (const NeptuneEntry& me : e.block) {
         CheckNeptuneKey(me, {"CTf", "CTb", "CQf", "CQb", "O", "PA"}, "motor " + m.name, file);
         if (!m.entries.emplace(me.key, &me).second) {
-          Fail(file, me.line, "motor " + m.name + ": " + me.key + " is given twice");
+          ThrowImportError(file, me.line, "motor " + m.name + ": " + me.key + " is given twice");
         }
       }
       for (const Motor& other : motors) {
-        if (other.name == m.name) Fail(file, e.line, "motor " + m.name + " is defined twice");
+        if (other.name == m.name) {
+          ThrowImportError(file, e.line, "motor " + m.name + " is defined twice");
+        }
       }
       motors.push_back(std::move(m));
       continue;
     }
-    if (e.has_block) Fail(file, e.line, e.key + ": takes values, not a block");
-    if (!top.emplace(e.key, &e).second) Fail(file, e.line, e.key + " is given twice");
+    if (e.has_block) ThrowImportError(file, e.line, e.key + ": takes values, not a block");
+    if (!top.emplace(e.key, &e).second) ThrowImportError(file, e.line, e.key + " is given twice");
   }
   for (const char* required : {"Mf", "DLf", "b", "w"}) {
-    if (!top.count(required)) Fail(file, 0, std::string("missing '") + required + " <...>'");
+    if (!top.count(required)) {
+      ThrowImportError(file, 0, std::string("missing '") + required + " <...>'");
+    }
   }
 
   v1::VehicleSpec spec;
@@ -112,7 +107,7 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
   const NeptuneEntry& mf_entry = *top["Mf"];
   const Matrix6 Mf = ReadMatrix(mf_entry, file);
   if ((Mf - Mf.transpose()).cwiseAbs().maxCoeff() > 1e-12 * Mf.cwiseAbs().maxCoeff()) {
-    Fail(file, mf_entry.line, "Mf: the mass matrix must be symmetric");
+    ThrowImportError(file, mf_entry.line, "Mf: the mass matrix must be symmetric");
   }
   if (top.count("Mb")) {
     const Matrix6 Mb = ReadMatrix(*top["Mb"], file);
@@ -121,7 +116,8 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
         if (Mb(i, j) != Mf(i, j)) {
           report->NotMapped(file, top["Mb"]->line,
                             "Mb(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")",
-                            Num(Mb(i, j)) + " differs from Mf's " + Num(Mf(i, j)) +
+                            MessageNumber(Mb(i, j)) + " differs from Mf's " +
+                                MessageNumber(Mf(i, j)) +
                                 ": Bathyray has one mass matrix (Mf is used)");
         }
       }
@@ -129,8 +125,14 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
   }
   const double w_n = NeptuneNumber(*top["w"], file);
   const double b_n = NeptuneNumber(*top["b"], file);
-  if (!(w_n > 0.0)) Fail(file, top["w"]->line, "w: the weight must be > 0 N, got " + Num(w_n));
-  if (!(b_n >= 0.0)) Fail(file, top["b"]->line, "b: the buoyancy must be >= 0 N, got " + Num(b_n));
+  if (!(w_n > 0.0)) {
+    ThrowImportError(file, top["w"]->line,
+                     "w: the weight must be > 0 N, got " + MessageNumber(w_n));
+  }
+  if (!(b_n >= 0.0)) {
+    ThrowImportError(file, top["b"]->line,
+                     "b: the buoyancy must be >= 0 N, got " + MessageNumber(b_n));
+  }
   spec.set_weight_n(w_n);
   spec.set_buoyancy_n(b_n);
   const Eigen::Vector3d r_bg = top.count("gc") ? ReadVector(*top["gc"], file) : Eigen::Vector3d::Zero();
@@ -144,12 +146,13 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
   double mass_kg = w_n / options.gravity_mps2;
   if (options.mass_kg) {
     mass_kg = *options.mass_kg;
-    report->Assume(file, mf_entry.line, "Mf",
-                   "M_RB from the given mass " + Num(mass_kg) + " kg; added_mass = Mf - M_RB");
+    report->Assume(
+        file, mf_entry.line, "Mf",
+        "M_RB from the given mass " + MessageNumber(mass_kg) + " kg; added_mass = Mf - M_RB");
   } else {
     report->Assume(file, top["w"]->line, "w",
-                   "rigid-body mass_kg = w / g = " + Num(w_n) + " N / " +
-                       Num(options.gravity_mps2) + " m/s^2 = " + Num(mass_kg) +
+                   "rigid-body mass_kg = w / g = " + MessageNumber(w_n) + " N / " +
+                       MessageNumber(options.gravity_mps2) + " m/s^2 = " + MessageNumber(mass_kg) +
                        " kg (the .DYN gives only M = M_RB + M_A); added_mass = Mf - M_RB");
   }
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
@@ -162,15 +165,18 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
     report->Assume(file, mf_entry.line, "Mf", "rigid-body inertia from the given tensor");
   } else if (options.inertia_kgm2.empty()) {
     const double volume_m3 = b_n / (options.water_density_kgpm3 * options.gravity_mps2);
-    const double radius_m = volume_m3 > 0.0 ? std::cbrt(3.0 * volume_m3 / (4.0 * M_PI)) : 0.0;
+    const double radius_m =
+        volume_m3 > 0.0 ? std::cbrt(3.0 * volume_m3 / (4.0 * std::numbers::pi)) : 0.0;
     double sphere = 0.4 * mass_kg * radius_m * radius_m;
-    std::string how = "a solid sphere of the displaced volume b / (rho g) (r = " +
-                      Num(radius_m) + " m): 2/5 m r^2 = " + Num(sphere) + " kg m^2";
+    std::string how =
+        "a solid sphere of the displaced volume b / (rho g) (r = " + MessageNumber(radius_m) +
+        " m): 2/5 m r^2 = " + MessageNumber(sphere) + " kg m^2";
     for (int i = 0; i < 3; ++i) {
       double value = sphere;
       if (!(value > 0.0) || value >= 0.5 * Mf(3 + i, 3 + i)) {
         value = 0.5 * Mf(3 + i, 3 + i);
-        how += "; axis " + std::to_string(i + 1) + " capped at half of Mf's diagonal, " + Num(value);
+        how += "; axis " + std::to_string(i + 1) + " capped at half of Mf's diagonal, " +
+               MessageNumber(value);
       }
       inertia(i, i) = value;
     }
@@ -215,23 +221,28 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
       auto it = m.entries.find(key);
       return it == m.entries.end() ? nullptr : it->second;
     };
-    if (!get("CTf")) Fail(file, m.line, where + ": missing 'CTf <...>'");
-    if (!get("O")) Fail(file, m.line, where + ": missing 'O <x y z>' (the thrust direction)");
+    if (!get("CTf")) ThrowImportError(file, m.line, where + ": missing 'CTf <...>'");
+    if (!get("O")) {
+      ThrowImportError(file, m.line, where + ": missing 'O <x y z>' (the thrust direction)");
+    }
     v1::ThrusterSpec* t = spec.add_thrusters();
     t->set_name(m.name);
     const double ctf = NeptuneNumber(*get("CTf"), file);
     double ctb = get("CTb") ? NeptuneNumber(*get("CTb"), file) : ctf;
     if (!get("CTb")) report->Assume(file, m.line, where + ".CTb", "not given: CTb = CTf");
-    if (!(ctf > 0.0)) Fail(file, get("CTf")->line, where + ": CTf must be > 0 N/rpm^2, got " + Num(ctf));
+    if (!(ctf > 0.0)) {
+      ThrowImportError(file, get("CTf")->line,
+                       where + ": CTf must be > 0 N/rpm^2, got " + MessageNumber(ctf));
+    }
     if (ctb < 0.0) {
       report->Assume(file, get("CTb")->line, where + ".CTb",
-                     Num(ctb) + " read as a magnitude (thrust reverses with the rpm)");
+                     MessageNumber(ctb) + " read as a magnitude (thrust reverses with the rpm)");
       ctb = -ctb;
     }
     t->set_thrust_coeff_forward_n_per_rpm2(ctf);
     t->set_thrust_coeff_backward_n_per_rpm2(ctb);
     Eigen::Vector3d o = ReadVector(*get("O"), file);
-    if (!(o.norm() > 0.0)) Fail(file, get("O")->line, where + ": O must not be zero");
+    if (!(o.norm() > 0.0)) ThrowImportError(file, get("O")->line, where + ": O must not be zero");
     if (std::abs(o.norm() - 1.0) > 1e-9) {
       report->Assume(file, get("O")->line, where + ".O", "normalised to a unit vector");
       o.normalize();
@@ -243,9 +254,13 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
     if (cqf == 0.0 && cqb == 0.0) {
       report->Assume(file, m.line, where, "no torque coefficients: thruster at the body origin");
     } else {
-      if (!get("PA")) Fail(file, m.line, where + ": CQ given without 'PA <x y z>' (its axis)");
+      if (!get("PA")) {
+        ThrowImportError(file, m.line, where + ": CQ given without 'PA <x y z>' (its axis)");
+      }
       Eigen::Vector3d pa = ReadVector(*get("PA"), file);
-      if (!(pa.norm() > 0.0)) Fail(file, get("PA")->line, where + ": PA must not be zero");
+      if (!(pa.norm() > 0.0)) {
+        ThrowImportError(file, get("PA")->line, where + ": PA must not be zero");
+      }
       pa.normalize();
       const double cos_angle = std::abs(pa.dot(o));
       const bool reaction =
@@ -258,9 +273,11 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
                        "CQf/CQb kept as a reaction torque about PA; the thruster sits at the "
                        "body origin (the .DYN gives no position)");
       } else if (cos_angle > 1e-9) {
-        Fail(file, get("PA")->line,
-             where + ": PA is neither parallel nor perpendicular to O; give --neptune-torque "
-                     "reaction to read CQ as a reaction torque");
+        ThrowImportError(
+            file, get("PA")->line,
+            where +
+                ": PA is neither parallel nor perpendicular to O; give --neptune-torque "
+                "reaction to read CQ as a reaction torque");
       } else {
         const Eigen::Vector3d arm_dir = o.cross(pa);
         const double kf = cqf / ctf;
@@ -280,27 +297,28 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
             k = k_backward_sign;
             report->Assume(file, cq_line, where + ".CQf",
                            "sign disagrees with CQb and would put this thruster where another "
-                           "of the same direction is: read as a misprint, arm " + Num(k) +
-                               " m from CQb's sign");
+                           "of the same direction is: read as a misprint, arm " +
+                               MessageNumber(k) + " m from CQb's sign");
           } else {
             report->Assume(file, cq_line, where + ".CQb",
-                           "sign disagrees with CQf; the arm follows CQf (" + Num(kf) +
+                           "sign disagrees with CQf; the arm follows CQf (" + MessageNumber(kf) +
                                " m), so the backward moment has the opposite sign of CQb");
           }
         }
         if (kb != 0.0 && std::abs(std::abs(kb) - std::abs(kf)) > 1e-9 * std::abs(kf)) {
-          report->Assume(file, get("CQb") ? get("CQb")->line : m.line, where + ".CQb",
-                         "implies a lever arm of " + Num(std::abs(kb)) + " m against CQf's " +
-                             Num(std::abs(kf)) + " m; the thruster sits at " +
-                             Num(std::abs(kf)) + " m, so the backward moment is " +
-                             Num(100.0 * (std::abs(kf) / std::abs(kb) - 1.0)) + " % off CQb");
+          report->Assume(
+              file, get("CQb") ? get("CQb")->line : m.line, where + ".CQb",
+              "implies a lever arm of " + MessageNumber(std::abs(kb)) + " m against CQf's " +
+                  MessageNumber(std::abs(kf)) + " m; the thruster sits at " +
+                  MessageNumber(std::abs(kf)) + " m, so the backward moment is " +
+                  MessageNumber(100.0 * (std::abs(kf) / std::abs(kb) - 1.0)) + " % off CQb");
         }
         position = k * arm_dir + Eigen::Vector3d::Zero();  // + 0: no -0 in files and notes
         report->Assume(file, cq_line, where + ".CQf",
                        "CQ about PA read as the thrust's moment about the CG (PA is "
                        "perpendicular to O): thruster placed at r = (CQf/CTf) (O x PA) = (" +
-                           Num(position.x()) + ", " + Num(position.y()) + ", " +
-                           Num(position.z()) + ") m, no reaction torque");
+                           MessageNumber(position.x()) + ", " + MessageNumber(position.y()) + ", " +
+                           MessageNumber(position.z()) + ") m, no reaction torque");
       }
     }
     SetVector(position, t->mutable_position_body_m());
@@ -309,7 +327,7 @@ v1::VehicleSpec ImportNeptuneDyn(const std::string& text, const std::string& fil
   try {
     (void)MakeVehicleModel(spec);
   } catch (const std::invalid_argument& e) {
-    Fail(file, 0, std::string("the imported vehicle is not valid: ") + e.what());
+    ThrowImportError(file, 0, std::string("the imported vehicle is not valid: ") + e.what());
   }
   return spec;
 }

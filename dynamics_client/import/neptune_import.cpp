@@ -5,25 +5,23 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 
+#include "dynamics_client/import/import_report.h"
 #include "dynamics_client/import/mesh_export.h"
 #include "dynamics_client/import/neptune_text.h"
 #include "dynamics_client/import/import_mesh.h"
 #include "dynamics_client/import/y_up_frame.h"
 #include "proto/message_file.h"
+#include "proto/number_text.h"
 #include "proto/proto_conversions.h"
 #include "proto/text_scan.h"
+#include "proto/units.h"
 
 namespace bathyray {
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
-
-[[noreturn]] void Fail(const std::string& file, int line, const std::string& message) {
-  throw std::runtime_error(SourceLocation(file, line) + ": " + message);
-}
 
 v1::Pose BodyPose(const std::vector<double>& v) {
   return MakePoseProto({v[0], v[1], v[2]},
@@ -34,18 +32,20 @@ std::string Stem(const std::string& path) { return std::filesystem::path(path).s
 
 v1::SensorConfig ImportSensor(const NeptuneEntry& e, const std::string& file,
                               const NeptuneOptions& options, ImportReport* report) {
-  if (!e.has_block) Fail(file, e.line, "sensor: needs a block 'sensor <NAME><...>'");
+  if (!e.has_block) ThrowImportError(file, e.line, "sensor: needs a block 'sensor <NAME><...>'");
   v1::SensorConfig sensor;
   sensor.set_name(SafeStem(NeptuneWord(e, file)));
   const std::string where = "sensor " + sensor.name();
   std::map<std::string, const NeptuneEntry*> keys;
   for (const NeptuneEntry& s : e.block) {
     CheckNeptuneKey(s, {"x_max", "beta", "inc_x", "inc_z", "position"}, where, file);
-    if (!keys.emplace(s.key, &s).second) Fail(file, s.line, where + ": " + s.key + " is given twice");
+    if (!keys.emplace(s.key, &s).second) {
+      ThrowImportError(file, s.line, where + ": " + s.key + " is given twice");
+    }
   }
   for (const char* required : {"x_max", "beta", "position"}) {
     if (!keys.count(required)) {
-      Fail(file, e.line, where + ": missing '" + std::string(required) + " <...>'");
+      ThrowImportError(file, e.line, where + ": missing '" + std::string(required) + " <...>'");
     }
   }
   sensor.set_rate_hz(options.sonar_rate_hz);
@@ -53,11 +53,12 @@ v1::SensorConfig ImportSensor(const NeptuneEntry& e, const std::string& file,
                  "the .UUV gives no rate: " + ExactNumber(options.sonar_rate_hz) + " Hz");
   v1::EchoSounderSpec* echo = sensor.mutable_echo_sounder();
   const double x_max = NeptuneNumber(*keys["x_max"], file);
-  if (!(x_max > 0.0)) Fail(file, keys["x_max"]->line, where + ": x_max must be > 0 m");
+  if (!(x_max > 0.0)) ThrowImportError(file, keys["x_max"]->line, where + ": x_max must be > 0 m");
   echo->set_max_range_m(x_max);
   const double beta = NeptuneNumber(*keys["beta"], file);
-  if (!(beta > 0.0 && beta < M_PI)) {
-    Fail(file, keys["beta"]->line, where + ": beta must be in (0, pi) rad, got " + ExactNumber(beta));
+  if (!(beta > 0.0 && beta < std::numbers::pi)) {
+    ThrowImportError(file, keys["beta"]->line,
+                     where + ": beta must be in (0, pi) rad, got " + ExactNumber(beta));
   }
   echo->set_cone_half_angle_rad(beta / 2.0);
   report->Assume(file, keys["beta"]->line, where + ".beta",
@@ -65,7 +66,9 @@ v1::SensorConfig ImportSensor(const NeptuneEntry& e, const std::string& file,
                  "cone_half_angle_rad = " + ExactNumber(beta / 2.0));
   if (keys.count("inc_x")) {
     const double inc_x = NeptuneNumber(*keys["inc_x"], file);
-    if (!(inc_x > 0.0)) Fail(file, keys["inc_x"]->line, where + ": inc_x must be > 0 m");
+    if (!(inc_x > 0.0)) {
+      ThrowImportError(file, keys["inc_x"]->line, where + ": inc_x must be > 0 m");
+    }
     echo->set_range_resolution_m(inc_x);
     report->Assume(file, keys["inc_x"]->line, where + ".inc_x",
                    ExactNumber(inc_x) + " read as the step along the beam: range_resolution_m");
@@ -93,7 +96,9 @@ void ImportMon(const std::string& path, const NeptuneOptions& options, ImportRes
   std::set<std::string> mesh_names;
   for (const NeptuneEntry& e : entries) {
     CheckNeptuneKey(e, {"world", "object"}, "a .MON file", path);
-    if (!e.has_block) Fail(path, e.line, e.key + ": needs a block '" + e.key + "< <FILE.wrl> ... >'");
+    if (!e.has_block) {
+      ThrowImportError(path, e.line, e.key + ": needs a block '" + e.key + "< <FILE.wrl> ... >'");
+    }
     std::string file_name;
     int file_line = e.line;
     std::map<std::string, const NeptuneEntry*> keys;
@@ -102,38 +107,50 @@ void ImportMon(const std::string& path, const NeptuneOptions& options, ImportRes
                          : std::vector<std::string>{"scale", "radius", "position"};
     for (const NeptuneEntry& s : e.block) {
       if (s.key.empty()) {
-        if (!file_name.empty()) Fail(path, s.line, e.key + ": a second file name");
+        if (!file_name.empty()) ThrowImportError(path, s.line, e.key + ": a second file name");
         file_name = NeptuneWord(s, path);
         file_line = s.line;
         continue;
       }
       CheckNeptuneKey(s, known, e.key, path);
-      if (!keys.emplace(s.key, &s).second) Fail(path, s.line, e.key + ": " + s.key + " is given twice");
+      if (!keys.emplace(s.key, &s).second) {
+        ThrowImportError(path, s.line, e.key + ": " + s.key + " is given twice");
+      }
     }
-    if (file_name.empty()) Fail(path, e.line, e.key + ": missing its VRML file '<FILE.wrl>'");
+    if (file_name.empty()) {
+      ThrowImportError(path, e.line, e.key + ": missing its VRML file '<FILE.wrl>'");
+    }
     const ResolvedFile wrl = ReadReferencedFile(base, file_name, path, file_line, e.key + ".file", report);
     double scale = 1.0;
     if (keys.count("scale")) {
       scale = NeptuneNumber(*keys["scale"], path);
-      if (!(scale > 0.0)) Fail(path, keys["scale"]->line, e.key + ": scale must be > 0, got " + ExactNumber(scale));
+      if (!(scale > 0.0)) {
+        ThrowImportError(path, keys["scale"]->line,
+                         e.key + ": scale must be > 0, got " + ExactNumber(scale));
+      }
     } else {
       report->Assume(path, e.line, e.key + ".scale", "not given: 1");
     }
     const TriangleMesh mesh_file = ReadImportMesh(wrl.content, wrl.path);
     if (e.key == "world") {
-      if (have_world) Fail(path, e.line, "a second world block (one topography per .MON)");
+      if (have_world) {
+        ThrowImportError(path, e.line, "a second world block (one topography per .MON)");
+      }
       have_world = true;
-      if (!keys.count("resolution")) Fail(path, e.line, "world: missing 'resolution <METRES>'");
+      if (!keys.count("resolution")) {
+        ThrowImportError(path, e.line, "world: missing 'resolution <METRES>'");
+      }
       const double cell_m = NeptuneNumber(*keys["resolution"], path);
       if (!(cell_m > 0.0)) {
-        Fail(path, keys["resolution"]->line, "world: resolution must be > 0 m, got " + ExactNumber(cell_m));
+        ThrowImportError(path, keys["resolution"]->line,
+                         "world: resolution must be > 0 m, got " + ExactNumber(cell_m));
       }
       const TriangleMesh mesh_W = TransformedMesh(mesh_file, NedFromYUp(), scale);
       ElevationGrid grid;
       try {
         grid = RasteriseTopography(mesh_W, cell_m, options.max_grid_cells_per_axis);
       } catch (const std::runtime_error& err) {
-        Fail(path, keys["resolution"]->line, std::string("world: ") + err.what());
+        ThrowImportError(path, keys["resolution"]->line, std::string("world: ") + err.what());
       }
       report->Assume(path, keys["resolution"]->line, "world.resolution",
                      "the topography (" + std::to_string(mesh_W.triangles.size()) +
@@ -183,7 +200,7 @@ void ImportMon(const std::string& path, const NeptuneOptions& options, ImportRes
       }
     }
   }
-  if (!have_world) Fail(path, 0, "no 'world< <FILE.wrl> ... >' block");
+  if (!have_world) ThrowImportError(path, 0, "no 'world< <FILE.wrl> ... >' block");
   result->scene.set_name(Stem(path));
 }
 
@@ -208,7 +225,9 @@ NeptuneUuv ImportNeptuneUuv(const std::string& path, const NeptuneOptions& optio
   for (const NeptuneEntry& e : entries) {
     CheckNeptuneKey(e, {"dynamic", "model", "scale", "radius", "position", "sensor"},
                     "a .UUV file", path);
-    if (e.key != "sensor" && !seen.insert(e.key).second) Fail(path, e.line, e.key + " is given twice");
+    if (e.key != "sensor" && !seen.insert(e.key).second) {
+      ThrowImportError(path, e.line, e.key + " is given twice");
+    }
     if (e.key == "dynamic") {
       dynamic = &e;
     } else if (e.key == "model") {
@@ -231,12 +250,14 @@ NeptuneUuv ImportNeptuneUuv(const std::string& path, const NeptuneOptions& optio
     } else {
       v1::SensorConfig sensor = ImportSensor(e, path, options, report);
       for (const auto& other : sensors) {
-        if (other.name() == sensor.name()) Fail(path, e.line, "sensor " + sensor.name() + " is defined twice");
+        if (other.name() == sensor.name()) {
+          ThrowImportError(path, e.line, "sensor " + sensor.name() + " is defined twice");
+        }
       }
       sensors.push_back(std::move(sensor));
     }
   }
-  if (dynamic == nullptr) Fail(path, 0, "missing 'dynamic <FILE.dyn>'");
+  if (dynamic == nullptr) ThrowImportError(path, 0, "missing 'dynamic <FILE.dyn>'");
   const ResolvedFile dyn = ReadReferencedFile(std::filesystem::path(path).parent_path().string(),
                                               NeptuneWord(*dynamic, path), path, dynamic->line,
                                               "dynamic", report);

@@ -85,7 +85,7 @@ class Parser {
 
  private:
   [[noreturn]] void Fail(int line, const std::string& message) const {
-    throw std::runtime_error(SourceLocation(file_, line) + ": " + message);
+    ThrowImportError(file_, line, message);
   }
 
   // After a '<' at pos_: a block opens when the '<' ends its line (sensor <NAME><,
@@ -155,11 +155,6 @@ class Parser {
   size_t pos_ = 0;
 };
 
-[[noreturn]] void FailAt(const std::string& file, int line, const std::string& key,
-                         const std::string& message) {
-  throw std::runtime_error(SourceLocation(file, line) + ": " + key + ": " + message);
-}
-
 }  // namespace
 
 std::vector<NeptuneEntry> ParseNeptuneText(const std::string& text, const std::string& file) {
@@ -172,14 +167,15 @@ std::vector<double> NeptuneNumbers(const NeptuneEntry& entry, size_t count,
   std::vector<std::string> words;
   for (const NeptuneValue& v : entry.values) words.insert(words.end(), v.words.begin(), v.words.end());
   if (words.size() != count) {
-    FailAt(file, entry.line, entry.key,
-           "needs " + std::to_string(count) + " number" + (count == 1 ? "" : "s") + ", got " +
-               std::to_string(words.size()));
+    ThrowImportError(file, entry.line, entry.key, ": needs ", count, " number",
+                     count == 1 ? "" : "s", ", got ", words.size());
   }
   std::vector<double> out;
   out.reserve(count);
   for (const std::string& w : words) {
-    if (!IsNumber(w)) FailAt(file, entry.line, entry.key, Quoted(w) + " is not a number");
+    if (!IsNumber(w)) {
+      ThrowImportError(file, entry.line, entry.key, ": ", Quoted(w), " is not a number");
+    }
     out.push_back(std::strtod(w.c_str(), nullptr));
   }
   return out;
@@ -191,8 +187,8 @@ double NeptuneNumber(const NeptuneEntry& entry, const std::string& file) {
 
 std::string NeptuneWord(const NeptuneEntry& entry, const std::string& file) {
   if (entry.values.empty() || entry.values[0].words.size() != 1) {
-    FailAt(file, entry.line, entry.key.empty() ? "value" : entry.key,
-           "needs one word in '<...>'");
+    ThrowImportError(file, entry.line, entry.key.empty() ? "value" : entry.key,
+                     ": needs one word in '<...>'");
   }
   return entry.values[0].words[0];
 }
@@ -204,8 +200,8 @@ void CheckNeptuneKey(const NeptuneEntry& entry, const std::vector<std::string>& 
   }
   std::string list;
   for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-  throw std::runtime_error(SourceLocation(file, entry.line) + ": unknown key '" + entry.key +
-                           "' in " + context + " (known: " + list + ")");
+  ThrowImportError(file, entry.line, "unknown key '", entry.key, "' in ", context,
+                   " (known: ", list, ")");
 }
 
 }  // namespace bathyray

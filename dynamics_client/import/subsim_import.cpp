@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 
@@ -21,6 +22,7 @@
 #include "dynamics_client/import/neptune_import.h"
 #include "dynamics_client/import/y_up_frame.h"
 #include "proto/message_file.h"
+#include "proto/number_text.h"
 #include "proto/proto_conversions.h"
 #include "proto/text_scan.h"
 
@@ -44,8 +46,8 @@ class XmlFile {
     const pugi::xml_parse_result result =
         doc_.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_auto);
     if (!result) {
-      throw std::runtime_error(SourceLocation(path_, LineOf(static_cast<size_t>(result.offset))) +
-                               ": malformed XML: " + result.description());
+      ThrowImportError(path_, LineOf(static_cast<size_t>(result.offset)),
+                       "malformed XML: ", result.description());
     }
   }
 
@@ -59,7 +61,7 @@ class XmlFile {
   }
 
   [[noreturn]] void Fail(const pugi::xml_node& node, const std::string& message) const {
-    throw std::runtime_error(SourceLocation(path_, Line(node)) + ": " + message);
+    ThrowImportError(path_, Line(node), message);
   }
 
   pugi::xml_node Root(const std::vector<std::string>& names) const {
@@ -69,8 +71,7 @@ class XmlFile {
     }
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "<" : ", <") + n + ">";
-    throw std::runtime_error(SourceLocation(path_, Line(root)) + ": the root element is <" +
-                             root.name() + ">, expected " + list);
+    Fail(root, "the root element is <" + std::string(root.name()) + ">, expected " + list);
   }
 
   // Element children must be in `allowed`; attributes in `attributes`. Text is reported.
@@ -406,7 +407,7 @@ void ReadPrimitives(const XmlFile& x, const pugi::xml_node& primitives, Body* bo
       x.Check(rn, {}, {"radius"});
       const double r = x.Number(rn, "radius");
       if (!(r > 0.0)) x.Fail(rn, "<Radius radius>: must be > 0 m");
-      volume = 4.0 / 3.0 * M_PI * r * r * r;
+      volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
       I_c = 0.4 * m * r * r * Eigen::Matrix3d::Identity();
     }
     body->mass_kg += m;
@@ -722,7 +723,7 @@ ImportResult ImportSubSim(const std::string& sub_path, const SubSimOptions& opti
       }
     }
   }
-  if (subs.empty()) throw std::runtime_error(SourceLocation(sub_path, sub.Line(root)) + ": no <Submarine> in <WorldObjects>");
+  if (subs.empty()) sub.Fail(root, "no <Submarine> in <WorldObjects>");
   std::set<std::string> used_meshes;
   uint32_t id = 1;
   for (const auto& [from, node] : object_nodes) {

@@ -14,6 +14,7 @@
 #include "dynamics_client/mission/operating_area.h"
 #include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/sensors/internal/internal_sensor.h"
+#include "proto/checks.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
 
@@ -26,7 +27,7 @@ std::string Resolve(const std::filesystem::path& base, const std::string& name) 
 }
 
 [[noreturn]] void Fail(const std::string& source, const std::string& message) {
-  throw std::runtime_error(source + ": " + message);
+  Throw<std::runtime_error>(source, ": ", message);
 }
 
 // The sensors a vehicle carries, then those the scenario adds for this run.

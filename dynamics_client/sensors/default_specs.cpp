@@ -1,11 +1,10 @@
 #include "dynamics_client/sensors/default_specs.h"
 
 #include "proto/proto_conversions.h"
+#include "proto/units.h"
 
 namespace bathyray {
 namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 // Pitch -90 deg turns a sensor's +x boresight onto body +z (down).
 v1::Pose DownLookingMount() {

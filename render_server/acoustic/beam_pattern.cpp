@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace bathyray {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
 // sinc(x) = 0.1 (-20 dB) inside the main lobe.
 constexpr double kSincMinus20DbArgument = 0.9079286237796667;
 // The second side lobe ends at the third null.
@@ -25,7 +25,7 @@ double OneWayBeamGainDb(const BeamPattern& beam, double off_axis_rad) {
       const double x = kSincMinus3DbArgument * q;
       if (x == 0.0) return 0.0;
       if (x >= 1.0 && !beam.side_lobes) return kBeamGainFloorDb;
-      const double sinc = std::sin(kPi * x) / (kPi * x);
+      const double sinc = std::sin(std::numbers::pi * x) / (std::numbers::pi * x);
       // At a null log10(0) is -inf, which the floor catches.
       return std::max(20.0 * std::log10(std::abs(sinc)), kBeamGainFloorDb);
     }
@@ -47,7 +47,7 @@ double RayExtentRad(const BeamPattern& beam) {
       break;
     }
   }
-  return std::min(extent_rad, 0.5 * kPi);
+  return std::min(extent_rad, 0.5 * std::numbers::pi);
 }
 
 }  // namespace bathyray

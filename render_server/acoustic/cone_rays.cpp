@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "proto/random.h"
 
@@ -16,7 +17,7 @@ void GenerateConeRays(double cone_half_angle_rad, uint32_t ray_count, uint64_t s
 
   constexpr double kGoldenAngle = 2.399963229728653;  // pi (3 - sqrt 5)
   SplitMix64 rng(seed);
-  const double phase = 6.283185307179586 * rng.NextUniform();
+  const double phase = 2.0 * std::numbers::pi * rng.NextUniform();
   const double one_minus_cos = 1.0 - std::cos(cone_half_angle_rad);
   const double slices = static_cast<double>(ray_count - 1);
   for (uint32_t i = 1; i < ray_count; ++i) {

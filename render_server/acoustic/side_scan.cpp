@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "proto/proto_conversions.h"
 #include "render_server/acoustic/echo_energy.h"
@@ -10,7 +11,7 @@
 namespace bathyray {
 namespace {
 
-constexpr double kHalfPi = 1.5707963267948966;
+constexpr double kHalfPi = std::numbers::pi / 2;
 // Shallowest depression traced: rays closer to the horizon are left out.
 constexpr double kMinDepressionRad = -0.5;
 

@@ -1,8 +1,10 @@
 #include "render_server/acoustic/sonar_signal.h"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
+#include "proto/checks.h"
 #include "render_server/acoustic/speckle.h"
 
 namespace bathyray {
@@ -17,10 +19,7 @@ std::string Field(std::string_view prefix, std::string_view name) {
 
 template <typename T>
 std::string Bad(const std::string& field, const char* rule, T value) {
-  std::ostringstream os;
-  os.precision(10);
-  os << field << " " << rule << ", got " << value;
-  return os.str();
+  return CheckMessage(field, rule, value);
 }
 
 // Water properties from the spec, with the documented defaults; depth as given.
@@ -68,7 +67,7 @@ std::string ValidateBeamPatternSpec(const v1::BeamPatternSpec& spec, std::string
     return Bad(Field(field, "shape"), "must be gaussian or sinc", static_cast<int>(spec.shape()));
   }
   const double bw = spec.beamwidth_rad();
-  if (!(bw > 0.0 && bw < 3.14159265358979)) {
+  if (!(bw > 0.0 && bw < std::numbers::pi)) {
     return Bad(Field(field, "beamwidth_rad"), "must be in (0, pi)", bw);
   }
   return {};

@@ -2,11 +2,11 @@
 
 #include "proto/proto_conversions.h"
 #include "proto/seabed_material.h"
+#include "proto/units.h"
 
 namespace bathyray {
 
 CameraParams MakeCameraParams(const v1::CameraSpec& spec) {
-  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
   CameraParams p;
   p.X_BC = ToEigen(spec.mount_body());
   const int w = static_cast<int>(spec.width_px()), h = static_cast<int>(spec.height_px());

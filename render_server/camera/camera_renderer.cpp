@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -13,7 +14,6 @@ namespace bathyray {
 namespace {
 
 constexpr size_t kMaxScenesPerContext = 4;
-constexpr double kPi = 3.14159265358979323846;
 
 double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -302,7 +302,7 @@ void CameraRenderer::Render(const std::shared_ptr<const TiledGeometry>& geometry
       SetVec3(u.lamp_veil_coef, Eigen::Array3d(optics.scattering_per_m * kLampVeilPhasePerSr));
       SetVec3(u.veil, VeilScattering(optics, params.surface_irradiance, p_WC.z()));
       glUniform1f(u.surface_irradiance, static_cast<float>(params.surface_irradiance));
-      glUniform1f(u.gain, static_cast<float>(params.gain * kPi));
+      glUniform1f(u.gain, static_cast<float>(params.gain * std::numbers::pi));
       glUniform1f(u.far_m, static_cast<float>(params.far_m));
       glUniformMatrix3fv(u.ray, 1, GL_FALSE, ray.data());
       SetVec3(u.axis, Eigen::Vector3d(X_WC.linear().col(2)));

@@ -4,12 +4,12 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 namespace bathyray {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct JerlovRow {
   const char* name;
@@ -70,7 +70,7 @@ Eigen::Array3d SunIrradiance(const WaterOptics& water, double surface_irradiance
 
 Eigen::Array3d VeilScattering(const WaterOptics& water, double surface_irradiance,
                               double camera_depth_m) {
-  return kVeilFactor * water.scattering_per_m / kPi *
+  return kVeilFactor * water.scattering_per_m / std::numbers::pi *
          SunIrradiance(water, surface_irradiance, camera_depth_m);
 }
 
@@ -89,7 +89,7 @@ Eigen::Array3d SunLitRadiance(const WaterOptics& water, double surface_irradianc
   const Eigen::Array3d c = water.beam_attenuation_per_m();
   const Eigen::Array3d e_sun =
       SunIrradiance(water, surface_irradiance, point_depth_m) * 0.5 * (1.0 + up_cosine);
-  return albedo / kPi * e_sun * (-c * distance_m).exp() +
+  return albedo / std::numbers::pi * e_sun * (-c * distance_m).exp() +
          SunVeilRadiance(water, surface_irradiance, camera_depth_m, distance_m, down_cosine);
 }
 

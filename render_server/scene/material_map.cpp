@@ -1,12 +1,12 @@
 #include "render_server/scene/material_map.h"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 
 #include "render_server/scene/esri_ascii_grid.h"
 #include "render_server/scene/scene_builder.h"
 #include "render_server/scene/scene_error.h"
+#include "proto/number_text.h"
 #include "proto/text_scan.h"
 
 namespace bathyray {
@@ -14,13 +14,6 @@ namespace {
 
 std::string Prefix(std::string_view field, std::string_view file_name) {
   return std::string(field) + " " + Quoted(file_name);
-}
-
-// Shortest text that reads back as the same float ("1.1", not "1.10000002").
-std::string FloatText(float value) {
-  char text[32];
-  const auto result = std::to_chars(text, text + sizeof text, value);
-  return std::string(text, result.ptr);
 }
 
 std::string CanonicalMaterial(std::string_view name) {
@@ -65,7 +58,7 @@ MaterialMap ParseMaterialMap(std::string_view content, std::string_view file_nam
     }
     const auto where = [&] {
       return Prefix(field, file_name) + ": row " + std::to_string(cell / grid.cols + 1) + ", column " +
-             std::to_string(cell % grid.cols + 1) + ": class code " + FloatText(value);
+             std::to_string(cell % grid.cols + 1) + ": class code " + ExactNumber(value);
     };
     if (std::floor(value) != value) throw SceneInputError(where() + " is not an integer");
     if (value < 0.0f || value >= static_cast<float>(class_count)) {

@@ -1,10 +1,12 @@
 #include "render_server/service/request_validation.h"
 
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string>
 
+#include "proto/checks.h"
 #include "proto/proto_conversions.h"
 #include "render_server/acoustic/echo_sounder.h"
 #include "render_server/acoustic/multibeam.h"
@@ -30,10 +32,7 @@ grpc::Status Invalid(const std::string& message) {
 
 template <typename T>
 std::string Describe(const std::string& field, const char* rule, T value) {
-  std::ostringstream os;
-  os.precision(10);
-  os << field << " " << rule << ", got " << value;
-  return os.str();
+  return CheckMessage(field, rule, value);
 }
 
 }  // namespace
@@ -56,7 +55,7 @@ grpc::Status ValidateEchoSounderSpec(const v1::EchoSounderSpec& spec, const Serv
   if (!error.empty()) return Invalid(error);
 
   const double half_angle = spec.cone_half_angle_rad();
-  if (!(half_angle > 0.0 && half_angle < 1.5707963267948966)) {
+  if (!(half_angle > 0.0 && half_angle < std::numbers::pi / 2)) {
     return Invalid(Describe(Join(field, "cone_half_angle_rad"), "must be in (0, pi/2)", half_angle));
   }
   const double max_range = spec.max_range_m();
@@ -142,7 +141,7 @@ grpc::Status CheckTransducer(const v1::SideScanTransducer& t, std::string_view f
   std::string error = ValidateVector3(t.position_body_m(), Join(field, "position_body_m"));
   if (!error.empty()) return Invalid(error);
   const double d = t.depression_angle_rad();
-  if (!(d >= 0.0 && d < 1.5707963267948966)) {
+  if (!(d >= 0.0 && d < std::numbers::pi / 2)) {
     return Invalid(Describe(Join(field, "depression_angle_rad"), "must be in [0, pi/2)", d));
   }
   return grpc::Status::OK;
@@ -200,7 +199,7 @@ grpc::Status ValidateMultibeamRequest(const v1::MultibeamRequest& request,
        << limits.max_beams;
     return Exhausted(os.str());
   }
-  if (!(spec.swath_angle_rad() > 0.0 && spec.swath_angle_rad() < 3.14159265358979)) {
+  if (!(spec.swath_angle_rad() > 0.0 && spec.swath_angle_rad() < std::numbers::pi)) {
     return Invalid(Describe(Join(f, "swath_angle_rad"), "must be in (0, pi)", spec.swath_angle_rad()));
   }
   const std::optional<bool> equidistant = IsEquidistantSpacing(spec.spacing());
@@ -263,7 +262,7 @@ grpc::Status CheckLamp(const v1::CameraLamp& lamp, const std::string& f) {
   const v1::Vector3& d = lamp.direction_body();
   if (d.x() == 0 && d.y() == 0 && d.z() == 0) return Invalid(Join(f, "direction_body must not be zero"));
   const double cone = lamp.cone_half_angle_rad();
-  if (!(cone > 0.0 && cone <= 1.5707963267948966)) {
+  if (!(cone > 0.0 && cone <= std::numbers::pi / 2)) {
     return Invalid(Describe(Join(f, "cone_half_angle_rad"), "must be in (0, pi/2]", cone));
   }
   if (!(lamp.intensity() > 0.0) || !Finite(lamp.intensity())) {

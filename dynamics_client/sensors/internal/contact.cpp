@@ -11,22 +11,23 @@
 namespace bathyray {
 namespace {
 
-using internal_sensors::Require;
+using internal_sensors::kSpecCheck;
 
 const v1::ContactSpec& Checked(const v1::ContactSpec& spec) {
-  Require(std::isfinite(spec.hull_radius_m()) && spec.hull_radius_m() > 0.0,
-          "contact.hull_radius_m", spec.hull_radius_m(), "must be finite and > 0");
+  RequirePositive(spec.hull_radius_m(), "contact.hull_radius_m", kSpecCheck);
   Require(spec.ray_half_angle_rad() > 0.0 && spec.ray_half_angle_rad() < 0.5 * std::numbers::pi,
-          "contact.ray_half_angle_rad", spec.ray_half_angle_rad(), "must be in (0, pi/2)");
+          spec.ray_half_angle_rad(), "contact.ray_half_angle_rad", "must be in (0, pi/2)",
+          kSpecCheck);
   Require(spec.max_range_m() == 0.0 ||
               (std::isfinite(spec.max_range_m()) && spec.max_range_m() >= spec.hull_radius_m()),
-          "contact.max_range_m", spec.max_range_m(), "must be 0 or finite and >= hull_radius_m");
+          spec.max_range_m(), "contact.max_range_m", "must be 0 or finite and >= hull_radius_m",
+          kSpecCheck);
   for (int i = 0; i < spec.directions_size(); ++i) {
     const v1::Vector3& d = spec.directions(i);
     const double norm = std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
-    Require(std::isfinite(norm) && norm > 1e-9,
-            "contact.directions[" + std::to_string(i) + "] (norm)", norm,
-            "must be finite and non-zero");
+    Require(std::isfinite(norm) && norm > 1e-9, norm,
+            "contact.directions[" + std::to_string(i) + "] (norm)", "must be finite and non-zero",
+            kSpecCheck);
   }
   return spec;
 }

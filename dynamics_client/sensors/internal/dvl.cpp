@@ -14,25 +14,27 @@
 namespace bathyray {
 namespace {
 
-using internal_sensors::Require;
+using internal_sensors::kSpecCheck;
 
 const v1::DvlSpec& Checked(const v1::DvlSpec& spec) {
   const double half_pi = 0.5 * std::numbers::pi;
-  Require(spec.beam_angle_rad() > 0.0 && spec.beam_angle_rad() < half_pi, "dvl.beam_angle_rad",
-          spec.beam_angle_rad(), "must be in (0, pi/2)");
-  internal_sensors::RequireFinite("dvl.beam_azimuth_offset_rad", spec.beam_azimuth_offset_rad());
-  internal_sensors::RequireNonNegative("dvl.min_altitude_m", spec.min_altitude_m());
+  Require(spec.beam_angle_rad() > 0.0 && spec.beam_angle_rad() < half_pi, spec.beam_angle_rad(),
+          "dvl.beam_angle_rad", "must be in (0, pi/2)", kSpecCheck);
+  RequireFinite(spec.beam_azimuth_offset_rad(), "dvl.beam_azimuth_offset_rad", kSpecCheck);
+  RequireNonNegative(spec.min_altitude_m(), "dvl.min_altitude_m", kSpecCheck);
   Require(std::isfinite(spec.max_altitude_m()) && spec.max_altitude_m() > spec.min_altitude_m(),
-          "dvl.max_altitude_m", spec.max_altitude_m(), "must be finite and > min_altitude_m");
+          spec.max_altitude_m(), "dvl.max_altitude_m", "must be finite and > min_altitude_m",
+          kSpecCheck);
   Require(spec.beam_half_angle_rad() > 0.0 && spec.beam_half_angle_rad() < half_pi,
-          "dvl.beam_half_angle_rad", spec.beam_half_angle_rad(), "must be in (0, pi/2)");
+          spec.beam_half_angle_rad(), "dvl.beam_half_angle_rad", "must be in (0, pi/2)",
+          kSpecCheck);
   if (spec.beam_range().has_min_value()) {
-    Require(false, "dvl.beam_range.min_value", spec.beam_range().min_value(),
-            "not used: min_altitude_m and max_altitude_m decide bottom lock");
+    Require(false, spec.beam_range().min_value(), "dvl.beam_range.min_value",
+            "not used: min_altitude_m and max_altitude_m decide bottom lock", kSpecCheck);
   }
   if (spec.beam_range().has_max_value()) {
-    Require(false, "dvl.beam_range.max_value", spec.beam_range().max_value(),
-            "not used: min_altitude_m and max_altitude_m decide bottom lock");
+    Require(false, spec.beam_range().max_value(), "dvl.beam_range.max_value",
+            "not used: min_altitude_m and max_altitude_m decide bottom lock", kSpecCheck);
   }
   return spec;
 }

@@ -5,44 +5,44 @@
 #include <stdexcept>
 #include <string>
 
-#include "dynamics_client/output/csv_writer.h"
 #include "dynamics_client/sensors/internal/spec_check.h"
+#include "proto/number_text.h"
 
 namespace bathyray {
 
+using internal_sensors::kSpecCheck;
 using internal_sensors::Path;
-using internal_sensors::Require;
-using internal_sensors::RequireFinite;
-using internal_sensors::RequireNonNegative;
 
 void ErrorModel::Validate(const v1::ErrorModelSpec& spec, std::string_view field) {
-  RequireNonNegative(Path(field, "white_noise_stddev"), spec.white_noise_stddev());
-  RequireFinite(Path(field, "bias"), spec.bias());
-  RequireNonNegative(Path(field, "bias_random_walk_stddev_per_sqrt_s"),
-                     spec.bias_random_walk_stddev_per_sqrt_s());
-  Require(spec.dropout_probability() >= 0.0 && spec.dropout_probability() <= 1.0,
-          Path(field, "dropout_probability"), spec.dropout_probability(), "must be in [0, 1]");
+  RequireNonNegative(spec.white_noise_stddev(), Path(field, "white_noise_stddev"), kSpecCheck);
+  RequireFinite(spec.bias(), Path(field, "bias"), kSpecCheck);
+  RequireNonNegative(spec.bias_random_walk_stddev_per_sqrt_s(),
+                     Path(field, "bias_random_walk_stddev_per_sqrt_s"), kSpecCheck);
+  RequireInRange(spec.dropout_probability(), 0.0, 1.0, Path(field, "dropout_probability"),
+                 kSpecCheck);
   if (spec.has_stuck_at()) {
     const std::string stuck = Path(field, "stuck_at");
     const v1::StuckAtSpec& s = spec.stuck_at();
-    RequireNonNegative(Path(stuck, "start_s"), s.start_s());
-    Require(s.probability_per_sample() >= 0.0 && s.probability_per_sample() <= 1.0,
-            Path(stuck, "probability_per_sample"), s.probability_per_sample(),
-            "must be in [0, 1]");
-    if (s.has_value()) RequireFinite(Path(stuck, "value"), s.value());
-    RequireNonNegative(Path(stuck, "duration_s"), s.duration_s());
+    RequireNonNegative(s.start_s(), Path(stuck, "start_s"), kSpecCheck);
+    RequireInRange(s.probability_per_sample(), 0.0, 1.0, Path(stuck, "probability_per_sample"),
+                   kSpecCheck);
+    if (s.has_value()) RequireFinite(s.value(), Path(stuck, "value"), kSpecCheck);
+    RequireNonNegative(s.duration_s(), Path(stuck, "duration_s"), kSpecCheck);
   }
-  if (spec.has_voltage_gain()) RequireFinite(Path(field, "voltage_gain"), spec.voltage_gain());
-  RequireFinite(Path(field, "voltage_gain_drift_per_s"), spec.voltage_gain_drift_per_s());
-  RequireNonNegative(Path(field, "resolution"), spec.resolution());
-  if (spec.has_min_value()) RequireFinite(Path(field, "min_value"), spec.min_value());
-  if (spec.has_max_value()) RequireFinite(Path(field, "max_value"), spec.max_value());
+  if (spec.has_voltage_gain()) {
+    RequireFinite(spec.voltage_gain(), Path(field, "voltage_gain"), kSpecCheck);
+  }
+  RequireFinite(spec.voltage_gain_drift_per_s(), Path(field, "voltage_gain_drift_per_s"),
+                kSpecCheck);
+  RequireNonNegative(spec.resolution(), Path(field, "resolution"), kSpecCheck);
+  if (spec.has_min_value()) RequireFinite(spec.min_value(), Path(field, "min_value"), kSpecCheck);
+  if (spec.has_max_value()) RequireFinite(spec.max_value(), Path(field, "max_value"), kSpecCheck);
   if (spec.has_min_value() && spec.has_max_value()) {
-    Require(spec.min_value() < spec.max_value(), Path(field, "max_value"), spec.max_value(),
-            "must be > min_value = " + FormatDouble(spec.min_value()));
+    Require(spec.min_value() < spec.max_value(), spec.max_value(), Path(field, "max_value"),
+            "must be > min_value = " + ExactNumber(spec.min_value()), kSpecCheck);
   }
-  Require(v1::OutOfRangeMode_IsValid(spec.out_of_range()), Path(field, "out_of_range"),
-          static_cast<double>(spec.out_of_range()), "unknown mode");
+  Require(v1::OutOfRangeMode_IsValid(spec.out_of_range()), static_cast<double>(spec.out_of_range()),
+          Path(field, "out_of_range"), "unknown mode", kSpecCheck);
 }
 
 ErrorModel::ErrorModel(const v1::ErrorModelSpec& spec, int components, uint64_t seed,
@@ -54,8 +54,7 @@ ErrorModel::ErrorModel(const v1::ErrorModelSpec& spec, int components, uint64_t 
       walk_rng_(MixSeed(seed, 2)),
       event_rng_(MixSeed(seed, 3)) {
   Validate(spec, field);
-  Require(components >= 1 && components <= kMaxComponents, Path(field, "components"),
-          static_cast<double>(components), "must be in [1, 4]");
+  RequireInRange(components, 1, kMaxComponents, Path(field, "components"), kSpecCheck);
 }
 
 void ErrorModel::ForceStuck(bool on) {
@@ -65,9 +64,9 @@ void ErrorModel::ForceStuck(bool on) {
 
 bool ErrorModel::Apply(double t_s, std::span<double> values) {
   if (!std::isfinite(t_s) || (has_sample_ && t_s < last_t_s_)) {
-    throw std::invalid_argument("sensor sample time t_s = " + FormatDouble(t_s) +
+    throw std::invalid_argument("sensor sample time t_s = " + ExactNumber(t_s) +
                                 " is not finite or before the previous sample at " +
-                                FormatDouble(last_t_s_));
+                                ExactNumber(last_t_s_));
   }
   if (static_cast<int>(values.size()) != components_) {
     throw std::invalid_argument("error model given " + std::to_string(values.size()) +

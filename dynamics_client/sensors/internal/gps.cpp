@@ -8,8 +8,8 @@ namespace bathyray {
 namespace {
 
 double CheckedDepth(const v1::GpsSpec& spec) {
-  internal_sensors::RequireNonNegative("gps.max_fix_depth_m", spec.max_fix_depth_m());
-  return spec.max_fix_depth_m();
+  return RequireNonNegative(spec.max_fix_depth_m(), "gps.max_fix_depth_m",
+                            internal_sensors::kSpecCheck);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "dynamics_client/sensors/internal/reading_csv.h"
+#include "dynamics_client/sensors/internal/spec_check.h"
 
 namespace bathyray {
 
@@ -143,10 +144,7 @@ bool IsInternalSensor(const v1::SensorConfig& config) {
 std::unique_ptr<InternalSensor> MakeInternalSensor(const v1::SensorConfig& config,
                                                    uint64_t seed) {
   const std::string prefix = "sensor '" + config.name() + "': ";
-  if (!std::isfinite(config.rate_hz()) || config.rate_hz() <= 0.0) {
-    throw std::invalid_argument(prefix + "rate_hz = " + FormatDouble(config.rate_hz()) +
-                                ": must be finite and > 0");
-  }
+  RequirePositive(config.rate_hz(), prefix + "rate_hz", internal_sensors::kSpecCheck);
   try {
     return Make(config, seed);
   } catch (const std::invalid_argument& error) {

@@ -8,13 +8,12 @@ namespace bathyray {
 namespace {
 
 const v1::PressureDepthSpec& Checked(const v1::PressureDepthSpec& spec) {
-  internal_sensors::Require(v1::PressureDepthSpec::Output_IsValid(spec.output()),
-                            "pressure_depth.output", static_cast<double>(spec.output()),
-                            "unknown output");
-  internal_sensors::RequireNonNegative("pressure_depth.water_density_kgpm3",
-                                       spec.water_density_kgpm3());
-  internal_sensors::RequireNonNegative("pressure_depth.atmospheric_pressure_pa",
-                                       spec.atmospheric_pressure_pa());
+  Require(v1::PressureDepthSpec::Output_IsValid(spec.output()), static_cast<double>(spec.output()),
+          "pressure_depth.output", "unknown output", internal_sensors::kSpecCheck);
+  RequireNonNegative(spec.water_density_kgpm3(), "pressure_depth.water_density_kgpm3",
+                     internal_sensors::kSpecCheck);
+  RequireNonNegative(spec.atmospheric_pressure_pa(), "pressure_depth.atmospheric_pressure_pa",
+                     internal_sensors::kSpecCheck);
   return spec;
 }
 
