@@ -11,8 +11,8 @@
 #include "dynamics_client/mission/pacer.h"
 #include "dynamics_client/mission/run_clock.h"
 #include "dynamics_client/mission/vehicle_runner.h"
-#include "dynamics_client/output/csv_writer.h"
 #include "dynamics_client/transport/frame_stream.h"
+#include "proto/number_text.h"
 #include "proto/scene_upload.h"
 
 namespace bathyray {
@@ -211,7 +211,7 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
   FaultSchedule faults(scenario.faults(), FaultTargets(setup));
 
   Pacer pacer(scenario.pacing());
-  summary.pacing = pacer.real_time() ? "real_time x" + FormatDouble(pacer.speedup()) : "offline";
+  summary.pacing = pacer.real_time() ? "real_time x" + ExactNumber(pacer.speedup()) : "offline";
   FrameStream stream(connection, MakeStreamOptions(setup, pacer, scene, options.lanes));
 
   StepLoop loop(setup, options, clock, vehicles, faults, pacer, stream, summary);

@@ -7,12 +7,6 @@
 
 namespace bathyray {
 
-std::string FormatDouble(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
 CsvWriter::CsvWriter(const std::string& path, std::string_view header) : path_(path) {
   file_ = std::fopen(path.c_str(), "w");
   if (file_ == nullptr) {

@@ -30,7 +30,4 @@ class CsvWriter {
   std::string row_;
 };
 
-// Shortest text that reads back as exactly `value`.
-std::string FormatDouble(double value);
-
 }  // namespace bathyray

@@ -14,6 +14,8 @@
 #include "dynamics_client/output/csv_writer.h"
 #include "dynamics_client/output/image_codec.h"
 #include "dynamics_client/output/side_scan_waterfall.h"
+#include "proto/number_text.h"
+#include "proto/ply_header.h"
 
 namespace bathyray {
 namespace {
@@ -192,8 +194,10 @@ class MultibeamLog final : public LogBase {
       max_depth = valid == 0 ? depth : std::max(max_depth, depth);
       ranges_.Add(beam.range_m(), &summary_);
       ++valid;
-      body_ << FormatDouble(beam.point_ned_m(0)) << ' ' << FormatDouble(beam.point_ned_m(1)) << ' '
-            << FormatDouble(beam.point_ned_m(2)) << ' ' << FormatDouble(beam.intensity_db()) << ' '
+      // intensity_db is a float written through double, as the file always has.
+      body_ << ExactNumber(beam.point_ned_m(0)) << ' ' << ExactNumber(beam.point_ned_m(1)) << ' '
+            << ExactNumber(beam.point_ned_m(2)) << ' '
+            << ExactNumber(static_cast<double>(beam.intensity_db())) << ' '
             << ping_index_ << ' ' << b << '\n';
     }
     ++ping_index_;
@@ -217,10 +221,13 @@ class MultibeamLog final : public LogBase {
     if (!body_) throw std::runtime_error(body_path_ + ": write failed");
     const std::string path = base_ + ".ply";
     std::ofstream ply(path, std::ios::binary);
-    ply << "ply\nformat ascii 1.0\ncomment Bathyray multibeam detections, NED metres\n"
-        << "element vertex " << points_ << "\nproperty double x\nproperty double y\n"
-        << "property double z\nproperty float intensity_db\nproperty uint ping\n"
-        << "property uint beam\nend_header\n";
+    ply << PlyVertexHeader("ascii", "Bathyray multibeam detections, NED metres", points_,
+                           {{"double", "x"},
+                            {"double", "y"},
+                            {"double", "z"},
+                            {"float", "intensity_db"},
+                            {"uint", "ping"},
+                            {"uint", "beam"}});
     std::ifstream body(body_path_, std::ios::binary);
     if (points_ > 0) ply << body.rdbuf();
     body.close();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "dynamics_client/control/control_messages.h"
 
@@ -137,7 +138,7 @@ void ConsoleCommands::AcceptAutopilot(const v1::AutopilotSetpoint& setpoint, con
       setpoint.speed_mps() != l.speed_mps()) {
     char text[160];
     std::snprintf(text, sizeof(text), "autopilot depth %.2f m, heading %.1f deg, speed %.2f m/s",
-                  setpoint.depth_m(), setpoint.heading_rad() * 180.0 / M_PI, setpoint.speed_mps());
+                  setpoint.depth_m(), setpoint.heading_rad() * 180.0 / std::numbers::pi, setpoint.speed_mps());
     log("command", text + from, 0);
     last_logged_autopilot_ = setpoint;
   }

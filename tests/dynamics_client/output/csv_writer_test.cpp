@@ -11,11 +11,24 @@ namespace bathyray {
 namespace {
 
 TEST(CsvWriterTest, NumbersReadBackExactly) {
-  for (double v : {0.1, 1.0 / 3.0, 29.99, -1e-300, 6.02214076e23, 1638.5511118293334}) {
-    EXPECT_EQ(std::stod(FormatDouble(v)), v) << FormatDouble(v);
+  const std::string path = ::testing::TempDir() + "csv_writer_exact_test.csv";
+  const double values[] = {0.1, 1.0 / 3.0, 29.99, -1e-300, 6.02214076e23, 1638.5511118293334};
+  CsvWriter csv(path, "v");
+  for (const double v : values) {
+    csv.Add(v);
+    csv.EndRow();
   }
-  EXPECT_EQ(FormatDouble(0.1), "0.1");
-  EXPECT_EQ(FormatDouble(30.0), "30");
+  csv.Close();
+  const std::string text = ReadFileBytes(path);
+  size_t line_start = text.find('\n') + 1;
+  for (const double v : values) {
+    const size_t line_end = text.find('\n', line_start);
+    ASSERT_NE(line_end, std::string::npos);
+    const std::string cell = text.substr(line_start, line_end - line_start);
+    EXPECT_EQ(std::stod(cell), v) << cell;
+    line_start = line_end + 1;
+  }
+  EXPECT_EQ(text.substr(0, 9), "v\n0.1\n0.33");
 }
 
 TEST(CsvWriterTest, WritesHeaderAndRowsWithoutNegativeZero) {

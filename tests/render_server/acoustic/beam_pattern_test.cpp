@@ -2,12 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cmath>
 
 namespace bathyray {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 BeamPattern Beam(BeamShape shape, double beamwidth_rad, bool side_lobes = false) {
   BeamPattern beam;
@@ -17,7 +19,7 @@ BeamPattern Beam(BeamShape shape, double beamwidth_rad, bool side_lobes = false)
   return beam;
 }
 
-double Sinc(double x) { return x == 0.0 ? 1.0 : std::sin(M_PI * x) / (M_PI * x); }
+double Sinc(double x) { return x == 0.0 ? 1.0 : std::sin(std::numbers::pi * x) / (std::numbers::pi * x); }
 
 TEST(BeamPatternTest, ZeroOnAxisMinus3DbAtHalfBeamwidthAndSymmetric) {
   for (const BeamPattern& beam : {Beam(BeamShape::kGaussian, 1.5 * kDeg), Beam(BeamShape::kSinc, 1.5 * kDeg),
@@ -108,7 +110,7 @@ TEST(BeamPatternTest, RayExtentCoversTheBeam) {
   EXPECT_NEAR(RayExtentRad(sinc_lobes), 3.0 / k, 1e-12);
   EXPECT_GT(RayExtentRad(sinc_lobes), 2.4590 / k);
   // Never past 90 degrees off axis; nothing for a degenerate beam.
-  EXPECT_EQ(RayExtentRad(Beam(BeamShape::kSinc, 80.0 * kDeg, true)), M_PI / 2);
+  EXPECT_EQ(RayExtentRad(Beam(BeamShape::kSinc, 80.0 * kDeg, true)), std::numbers::pi / 2);
   EXPECT_EQ(RayExtentRad(Beam(BeamShape::kGaussian, 0.0)), 0.0);
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cmath>
 #include <optional>
 
@@ -12,13 +14,13 @@
 namespace bathyray {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 MultibeamParams DownLooking(uint32_t beams, double swath_rad,
                             std::optional<v1::MultibeamSpec::Spacing> spacing = std::nullopt) {
   v1::MultibeamSpec spec;
   if (spacing) spec.set_spacing(*spacing);
-  *spec.mutable_mount_body() = MakePoseProto(Eigen::Vector3d::Zero(), {0.0, -M_PI / 2, 0.0});
+  *spec.mutable_mount_body() = MakePoseProto(Eigen::Vector3d::Zero(), {0.0, -std::numbers::pi / 2, 0.0});
   spec.set_beam_count(beams);
   spec.set_swath_angle_rad(swath_rad);
   spec.mutable_along_track()->set_beamwidth_rad(1.0 * kDeg);

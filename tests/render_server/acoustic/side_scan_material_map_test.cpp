@@ -5,6 +5,8 @@
 // LambertCoefficientDb(rock) - LambertCoefficientDb(mud).
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cmath>
 #include <sstream>
 
@@ -16,7 +18,7 @@
 namespace bathyray {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kDepthM = 30.0;
 constexpr double kVehicleDepthM = 20.0;
 constexpr double kMaxRangeM = 75.0;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cmath>
 
 #include "proto/proto_conversions.h"
@@ -11,7 +13,7 @@
 namespace bathyray {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kNoiseDb = 40.0;
 const Eigen::Vector3d kVehicleNed(200.0, 200.0, 20.0);
 

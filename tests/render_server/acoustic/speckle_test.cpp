@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -57,8 +59,8 @@ TEST(SpeckleTest, RayleighMeanMatchesTheory) {
   double sum = 0.0;
   for (double r : samples) sum += r;
   const double mean = sum / kSamples;
-  const double standard_error = sigma * std::sqrt((4.0 - M_PI) / 2.0 / kSamples);
-  EXPECT_NEAR(mean, sigma * std::sqrt(M_PI / 2.0), 4.0 * standard_error);
+  const double standard_error = sigma * std::sqrt((4.0 - std::numbers::pi) / 2.0 / kSamples);
+  EXPECT_NEAR(mean, sigma * std::sqrt(std::numbers::pi / 2.0), 4.0 * standard_error);
 }
 
 // Exponential with unit mean: mean 1 (standard deviation 1) and mean square 2 (the square
