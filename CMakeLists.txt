@@ -96,9 +96,19 @@ function(bathyray_folder_library name)
   file(APPEND ${BATHYRAY_LAYERING_FILE} "${name} ${rel} ${recurse} ${deps_text}\n")
 endfunction()
 
+# Installed programs find libbathyray_schema.so in ../lib/bathyray, the module beside it.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib/bathyray;$ORIGIN")
 add_subdirectory(proto)
 add_subdirectory(render_server)
 add_subdirectory(dynamics_client)
+add_subdirectory(python)
+
+# cmake --install: the programs in bin/, the render service module and the schema
+# library in lib/bathyray/ (where dynamics_client looks for the module), the Python
+# package (python/CMakeLists.txt). The camera's shaders are read from the source tree.
+install(TARGETS render_server dynamics_client dynamics_client-dataset dynamics_client-import
+        RUNTIME DESTINATION bin)
+install(TARGETS bathyray_render_service bathyray_schema LIBRARY DESTINATION lib/bathyray)
 
 if(BATHYRAY_BUILD_TESTS)
   enable_testing()

@@ -24,6 +24,15 @@ foreach(proto_file ${BATHYRAY_PROTO_FILES})
   list(APPEND BATHYRAY_PROTO_SRCS ${outputs})
 endforeach()
 
+# The render service's client config (round_robin, retries), one file for every client:
+# the C++ transport includes it as a string literal, the Python package ships the JSON.
+set(BATHYRAY_RENDER_SERVICE_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/render_service_config.json
+    CACHE INTERNAL "")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BATHYRAY_RENDER_SERVICE_CONFIG})
+file(READ ${BATHYRAY_RENDER_SERVICE_CONFIG} BATHYRAY_RENDER_SERVICE_CONFIG_JSON)
+configure_file(render_service_config.inc.in
+               ${BATHYRAY_PROTO_OUT}/bathyray/render_service_config.inc @ONLY)
+
 # libbathyray_schema.so: the generated code, compiled without our warning flags. Shared,
 # so that dynamics_client and the render service module it loads at run time
 # (render_service_module.h) register the schema with protobuf once.

@@ -28,6 +28,8 @@ PACKAGES=(
   libcivetweb-dev                     # HTTP + WebSocket: browser console (run --ui-port), /metrics
   chromium curl                       # browser console tests (headless, tests/ui)
   time python3                        # benchmarks (/usr/bin/time -v), layering test
+  python3-grpcio python3-protobuf python3-numpy  # the Python package (python/bathyray)
+  python3-pytest python3-pil python3-matplotlib  # its tests (PIL reads PNGs) and examples
 )
 
 SUDO=""

@@ -136,3 +136,17 @@ add_test(NAME hostile
           --dynamics-client $<TARGET_FILE:dynamics_client>)
 set_tests_properties(hostile PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
   ENVIRONMENT "TEST_TMPDIR=${BATHYRAY_TEST_TMPDIR}")
+
+# The Python package (python/bathyray): pytest from Debian's python3-pytest, one ctest
+# per test file, against the build tree's package and programs.
+file(GLOB BATHYRAY_PY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+foreach(test_file ${BATHYRAY_PY_TESTS})
+  get_filename_component(stem ${test_file} NAME_WE)
+  string(REGEX REPLACE "^test_" "" short ${stem})
+  add_test(NAME python.${short}
+           COMMAND ${BATHYRAY_PYTHON3} -m pytest -q -p no:cacheprovider ${test_file}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.${short} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BATHYRAY_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 600)
+endforeach()

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -13,6 +14,8 @@
 #include <CLI/CLI.hpp>
 
 #include "dynamics_client/cmd/render_command.h"
+#include "dynamics_client/cmd/render_spec.h"
+#include "dynamics_client/cmd/scene_bundle_command.h"
 #include "dynamics_client/mission/stop_signal.h"
 #include "dynamics_client/control/control_hook_chain.h"
 #include "dynamics_client/control/control_port.h"
@@ -114,6 +117,8 @@ int DynamicsClientMain(int argc, char** argv) {
   run->add_option("--scenario", scenario_path,
                   "scenario file (YAML/JSON), SubSim .sub, or NEPTUNE project (folder, .MON, .UUV)")
       ->check(CLI::ExistingPath);
+  std::optional<uint64_t> run_seed;
+  run->add_option("--seed", run_seed, "scenario seed (replaces the file's seed)");
   run->add_option("--vehicle", vehicle_path, "vehicle file (YAML/JSON, NEPTUNE .DYN/.UUV), for an open-loop run")->check(CLI::ExistingFile);
   run->add_option("--duration", duration_s, "open-loop run length, seconds");
   run->add_option("--thrust", thrust, "open-loop thruster speeds NAME=RPM[,NAME=RPM...]");
@@ -204,6 +209,23 @@ int DynamicsClientMain(int argc, char** argv) {
   render->add_option("--mask", render_options.mask_path, "camera: object-id mask, 16-bit .png");
   add_farm_options(render);
 
+  // For clients that do not read Bathyray's files themselves (the Python package).
+  std::string spec_sensor = "echo", spec_path, spec_out;
+  bool spec_truth = false;
+  CLI::App* spec = app.add_subcommand(
+      "spec", "write the sensor spec `render` would send (default merged with --spec)");
+  spec->add_option("--sensor", spec_sensor, "sensor kind: echo, sss, mbes, camera")
+      ->capture_default_str();
+  spec->add_option("--spec", spec_path, "sensor spec file (YAML/JSON)")->check(CLI::ExistingFile);
+  spec->add_flag("--truth", spec_truth, "side-scan: ground truth on");
+  spec->add_option("--out", spec_out, "output: FILE.pb (binary protobuf) or JSON")->required();
+  std::string bundle_scene, bundle_out;
+  CLI::App* bundle = app.add_subcommand(
+      "bundle", "write a scene's upload bundle (files inline) and print its scene id");
+  bundle->add_option("--scene", bundle_scene, "scene file or bare terrain file")
+      ->required()->check(CLI::ExistingFile);
+  bundle->add_option("--out", bundle_out, "output file (binary SceneDescription)")->required();
+
   // Listed in --help; run by their own executables (above).
   app.add_subcommand("import", "convert NEPTUNE or SubSim files to Bathyray files "
                                "(dynamics_client-import)")->allow_extras();
@@ -239,6 +261,7 @@ int DynamicsClientMain(int argc, char** argv) {
             fins.empty() ? std::map<std::string, double>{}
                          : ParseNamedValues(fins, "--fin", "degrees"));
       }
+      if (run_seed) setup.scenario.set_seed(*run_seed);
       if (!pacing.empty()) {
         setup.scenario.mutable_pacing()->set_mode(pacing == "real-time" ? v1::Pacing::REAL_TIME
                                                                         : v1::Pacing::OFFLINE);
@@ -283,6 +306,7 @@ int DynamicsClientMain(int argc, char** argv) {
         std::fflush(stdout);
         if (!control_port_file.empty()) WritePortFile(control_port_file, control->port());
         run_options.control = control.get();
+        run_options.wait_for_frames = control_options.mode == ControlMode::kLockStep;
       } else if (!control_port_file.empty() || command_timeout_s != 1.0 ||
                  control_mode != "real-time") {
         throw std::invalid_argument(
@@ -335,6 +359,16 @@ int DynamicsClientMain(int argc, char** argv) {
       }
       // Frames failed on purpose by the scenario's fault schedule are not a failure.
       return summary.frames_failed == summary.frames_failed_by_faults ? 0 : 1;
+    }
+    if (*spec) {
+      WriteResolvedSpec(spec_sensor, spec_path, spec_truth, spec_out);
+      return 0;
+    }
+    if (*bundle) {
+      const SceneBundleFile written = WriteSceneBundle(bundle_scene, bundle_out);
+      std::printf("{\"scene_id\": \"%s\", \"bytes\": %zu}\n", written.scene_id.c_str(),
+                  written.bytes);
+      return 0;
     }
     auto connection = RenderConnection::Open(server, security);
     RunRenderCommand(render_options, *connection);

@@ -13,9 +13,8 @@
 
 #include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/output/camera_log.h"
-#include "dynamics_client/sensors/default_specs.h"
+#include "dynamics_client/cmd/render_spec.h"
 #include "dynamics_client/transport/scene_calls.h"
-#include "proto/message_file.h"
 #include "proto/proto_conversions.h"
 #include "proto/scene_upload.h"
 #include "proto/units.h"
@@ -81,18 +80,6 @@ void WriteJson(const google::protobuf::Message& result, const std::string& path)
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
-// The default spec, with a --spec file's fields merged over it.
-template <typename Spec>
-Spec SpecFor(const Spec& defaults, const std::string& spec_path) {
-  Spec spec = defaults;
-  if (!spec_path.empty()) {
-    Spec from_file;
-    LoadMessageFile(spec_path, &from_file);
-    spec.MergeFrom(from_file);
-  }
-  return spec;
-}
-
 template <typename Request>
 void FillContext(const std::string& scene_id, const v1::Pose& pose, uint64_t seed,
                  Request* request) {
@@ -114,11 +101,7 @@ void PrepareCall(const RenderConnection& connection, grpc::ClientContext* contex
 }  // namespace
 
 void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& connection) {
-  if (options.sensor != "echo" && options.sensor != "sss" && options.sensor != "mbes" &&
-      options.sensor != "camera") {
-    throw std::invalid_argument("--sensor '" + options.sensor +
-                                "' is not known (known: echo, sss, mbes, camera)");
-  }
+  CheckRenderSensorKind(options.sensor);
   if (options.sensor != "camera" && (!options.depth_path.empty() || !options.mask_path.empty())) {
     throw std::invalid_argument("--depth and --mask apply to --sensor camera only");
   }
@@ -172,7 +155,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   if (options.sensor == "echo") {
     v1::EchoSounderRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = SpecFor(DefaultEchoSounderSpec(), options.spec_path);
+    *request.mutable_spec() = ResolveEchoSounderSpec(options.spec_path);
     v1::EchoSounderResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderEchoSounder(context, request, &result);
@@ -182,8 +165,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   } else if (options.sensor == "sss") {
     v1::SideScanRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = SpecFor(DefaultSideScanSpec(), options.spec_path);
-    if (options.truth) request.mutable_spec()->set_ground_truth(true);
+    *request.mutable_spec() = ResolveSideScanSpec(options.spec_path, options.truth);
     v1::SideScanResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderSideScan(context, request, &result);
@@ -193,14 +175,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   } else if (options.sensor == "camera") {
     v1::CameraRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    v1::CameraSpec defaults = DefaultCameraSpec();
-    if (!options.spec_path.empty()) {
-      // Lamps listed in the file replace the default pair instead of adding to it.
-      v1::CameraSpec from_file;
-      LoadMessageFile(options.spec_path, &from_file);
-      if (from_file.lamps_size() > 0) defaults.clear_lamps();
-    }
-    *request.mutable_spec() = SpecFor(defaults, options.spec_path);
+    *request.mutable_spec() = ResolveCameraSpec(options.spec_path);
     request.mutable_spec()->set_encoding(encoding);
     if (!options.depth_path.empty()) request.mutable_spec()->set_want_depth(true);
     if (!options.mask_path.empty()) request.mutable_spec()->set_want_mask(true);
@@ -219,7 +194,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   } else {
     v1::MultibeamRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = SpecFor(DefaultMultibeamSpec(), options.spec_path);
+    *request.mutable_spec() = ResolveMultibeamSpec(options.spec_path);
     v1::MultibeamResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderMultibeam(context, request, &result);

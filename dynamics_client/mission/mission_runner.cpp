@@ -153,7 +153,8 @@ class StepLoop {
                    bool write_trajectory) {
     vehicle.RequestDueFrames(t_s, clock_.duration_s, summary_.scene_id, server_down,
                              &sequence_, &stream_);
-    vehicle.DrainFrames(&stream_, pacer_, /*wait=*/false, wait_for_rays_, &summary_);
+    vehicle.DrainFrames(&stream_, pacer_, /*wait=*/options_.wait_for_frames, wait_for_rays_,
+                        &summary_);
     const bool controlled = &vehicle == vehicles_.front().get();
     if (options_.control != nullptr && controlled) {
       options_.control->BeforeCommands(t_s, step);

@@ -28,6 +28,9 @@ struct RunOptions {
   const std::atomic<bool>* stop = nullptr;
   // The control port (control/control_hook.h): drives the first vehicle; null = none.
   ControlHook* control = nullptr;
+  // Each step waits for the frames requested so far before the control port's turn, so
+  // what a lock-step controller is sent at a step does not depend on timing.
+  bool wait_for_frames = false;
 };
 
 }  // namespace bathyray

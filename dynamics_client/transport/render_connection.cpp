@@ -77,20 +77,10 @@ std::string ChannelTargetForServers(const std::string& servers) {
 std::string RenderServiceConfigJson() {
   // Retries cover a call that failed before any response (a server that just died or
   // is draining); frames in flight on a stream that breaks later are re-sent by
-  // FrameStream.
-  return R"({
-  "loadBalancingConfig": [{"round_robin": {}}],
-  "methodConfig": [{
-    "name": [{"service": "bathyray.v1.RenderService"}],
-    "retryPolicy": {
-      "maxAttempts": 4,
-      "initialBackoff": "0.05s",
-      "maxBackoff": "1s",
-      "backoffMultiplier": 2,
-      "retryableStatusCodes": ["UNAVAILABLE"]
-    }
-  }]
-})";
+  // FrameStream. The text is proto/render_service_config.json's.
+  return
+#include "bathyray/render_service_config.inc"
+      ;
 }
 
 std::unique_ptr<RenderConnection> RenderConnection::Open(const std::string& servers,

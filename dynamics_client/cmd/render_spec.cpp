@@ -1,0 +1,88 @@
+#include "dynamics_client/cmd/render_spec.h"
+
+#include <google/protobuf/util/json_util.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+#include "dynamics_client/sensors/default_specs.h"
+#include "proto/message_file.h"
+
+namespace bathyray {
+namespace {
+
+template <typename Spec>
+Spec MergedOver(Spec defaults, const std::string& spec_path) {
+  if (!spec_path.empty()) {
+    Spec from_file;
+    LoadMessageFile(spec_path, &from_file);
+    defaults.MergeFrom(from_file);
+  }
+  return defaults;
+}
+
+}  // namespace
+
+void CheckRenderSensorKind(const std::string& kind) {
+  if (kind != "echo" && kind != "sss" && kind != "mbes" && kind != "camera") {
+    throw std::invalid_argument("--sensor '" + kind +
+                                "' is not known (known: echo, sss, mbes, camera)");
+  }
+}
+
+v1::EchoSounderSpec ResolveEchoSounderSpec(const std::string& spec_path) {
+  return MergedOver(DefaultEchoSounderSpec(), spec_path);
+}
+
+v1::SideScanSpec ResolveSideScanSpec(const std::string& spec_path, bool truth) {
+  v1::SideScanSpec spec = MergedOver(DefaultSideScanSpec(), spec_path);
+  if (truth) spec.set_ground_truth(true);
+  return spec;
+}
+
+v1::MultibeamSpec ResolveMultibeamSpec(const std::string& spec_path) {
+  return MergedOver(DefaultMultibeamSpec(), spec_path);
+}
+
+v1::CameraSpec ResolveCameraSpec(const std::string& spec_path) {
+  v1::CameraSpec defaults = DefaultCameraSpec();
+  if (!spec_path.empty()) {
+    v1::CameraSpec from_file;
+    LoadMessageFile(spec_path, &from_file);
+    if (from_file.lamps_size() > 0) defaults.clear_lamps();
+  }
+  return MergedOver(defaults, spec_path);
+}
+
+void WriteResolvedSpec(const std::string& kind, const std::string& spec_path, bool truth,
+                       const std::string& out_path) {
+  CheckRenderSensorKind(kind);
+  std::unique_ptr<google::protobuf::Message> spec;
+  if (kind == "echo") {
+    spec = std::make_unique<v1::EchoSounderSpec>(ResolveEchoSounderSpec(spec_path));
+  } else if (kind == "sss") {
+    spec = std::make_unique<v1::SideScanSpec>(ResolveSideScanSpec(spec_path, truth));
+  } else if (kind == "mbes") {
+    spec = std::make_unique<v1::MultibeamSpec>(ResolveMultibeamSpec(spec_path));
+  } else {
+    spec = std::make_unique<v1::CameraSpec>(ResolveCameraSpec(spec_path));
+  }
+  const std::string extension = std::filesystem::path(out_path).extension().string();
+  std::string bytes;
+  if (extension == ".pb" || extension == ".binpb") {
+    bytes = spec->SerializeAsString();
+  } else {
+    google::protobuf::util::JsonPrintOptions print;
+    print.preserve_proto_field_names = true;
+    print.add_whitespace = true;
+    (void)google::protobuf::util::MessageToJsonString(*spec, &bytes, print);
+  }
+  std::ofstream out(out_path, std::ios::binary);
+  out << bytes;
+  out.close();
+  if (!out) throw std::runtime_error("--out " + out_path + ": cannot write");
+}
+
+}  // namespace bathyray

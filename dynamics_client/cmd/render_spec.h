@@ -1,0 +1,35 @@
+// The sensor spec `dynamics_client render` sends: the documented default spec of the
+// sensor kind (dynamics_client/sensors/default_specs.h) with a spec file's fields merged
+// over it. `dynamics_client spec` writes the same spec for other clients (the Python
+// package), so one rule decides what a spec file means.
+// Thread safety: pure functions (they read the file).
+#pragma once
+
+#include <string>
+
+#include "bathyray/v1/camera.pb.h"
+#include "bathyray/v1/echo_sounder.pb.h"
+#include "bathyray/v1/multibeam.pb.h"
+#include "bathyray/v1/side_scan.pb.h"
+
+namespace bathyray {
+
+// Throws std::invalid_argument naming --sensor when kind is not echo, sss, mbes or camera.
+void CheckRenderSensorKind(const std::string& kind);
+
+// spec_path "" is the default alone. Errors in the file name the file, line and field
+// (std::invalid_argument).
+v1::EchoSounderSpec ResolveEchoSounderSpec(const std::string& spec_path);
+// truth: set ground_truth (render --truth).
+v1::SideScanSpec ResolveSideScanSpec(const std::string& spec_path, bool truth);
+v1::MultibeamSpec ResolveMultibeamSpec(const std::string& spec_path);
+// Lamps listed in the file replace the default pair instead of adding to it.
+v1::CameraSpec ResolveCameraSpec(const std::string& spec_path);
+
+// `dynamics_client spec`: the resolved spec of that kind, serialized (binary protobuf) when
+// out_path ends in .pb or .binpb, else as JSON (proto field names). Throws like the above,
+// std::runtime_error when out_path cannot be written.
+void WriteResolvedSpec(const std::string& kind, const std::string& spec_path, bool truth,
+                       const std::string& out_path);
+
+}  // namespace bathyray

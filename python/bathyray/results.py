@@ -1,0 +1,163 @@
+"""Frames as NumPy arrays.
+
+Every frame keeps the result message it came from in ``message`` (all fields, in the
+units and frames of the ``.proto`` comments); the arrays are copies of its repeated
+fields with the dtype of the wire: ``float`` fields are ``float32``, ``double`` fields
+``float64``. NED world frame W (north, east, down, metres), FRD body frame B.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Optional
+
+import numpy as np
+
+from bathyray.pose import matrix_from_pose
+from bathyray.v1 import camera_pb2, echo_sounder_pb2, multibeam_pb2, side_scan_pb2
+
+
+def _points(values, count: int) -> np.ndarray:
+    return np.array(values, dtype=np.float64).reshape(count, 3) if count else np.zeros((0, 3))
+
+
+@dataclass
+class EchoSounderFrame:
+    """One echo-sounder ping."""
+    t_s: float
+    has_return: bool
+    range_m: float                 # first-return slant range, m (meaningful with has_return)
+    two_way_travel_time_s: float
+    hit_ned_m: np.ndarray          # (3,) [north, east, down] m; empty without a return
+    object_id: int                 # 0 = seabed
+    envelope: np.ndarray           # float32 per range bin
+    bin_size_m: float
+    rays_traced: int
+    rays_hit: int
+    X_WS: np.ndarray               # 4 x 4 pose of the transducer in NED
+    message: echo_sounder_pb2.EchoSounderResult = field(repr=False)
+
+    @classmethod
+    def from_message(cls, m: echo_sounder_pb2.EchoSounderResult) -> "EchoSounderFrame":
+        return cls(m.t_s, m.has_return, m.range_m,
+                   m.two_way_travel_time_s, np.array(m.hit_ned_m, dtype=np.float64),
+                   m.object_id, np.array(m.envelope, dtype=np.float32), m.bin_size_m,
+                   m.rays_traced, m.rays_hit, matrix_from_pose(m.sensor_pose_ned), m)
+
+
+@dataclass
+class SideScanTruth:
+    """Per-sample truth of one channel: the strongest ray of each sample."""
+    hit_ned_m: np.ndarray          # (samples, 3) NED m; NaN rows where nothing was hit
+    object_id: np.ndarray          # uint32 (samples,), 0 = seabed
+    grazing_angle_rad: np.ndarray  # float32 (samples,)
+
+    @classmethod
+    def from_messages(cls, samples) -> "SideScanTruth":
+        n = len(samples)
+        hits = np.full((n, 3), np.nan)
+        ids = np.zeros(n, dtype=np.uint32)
+        grazing = np.zeros(n, dtype=np.float32)
+        for k, s in enumerate(samples):
+            if len(s.hit_ned_m) == 3:
+                hits[k] = s.hit_ned_m
+            ids[k] = s.object_id
+            grazing[k] = s.grazing_angle_rad
+        return cls(hits, ids, grazing)
+
+
+@dataclass
+class SideScanFrame:
+    """One side-scan ping, both channels; index 0 at the transducer."""
+    t_s: float
+    sample_spacing_m: float        # slant range per sample: sample k is [k, k+1) * spacing
+    port: np.ndarray               # float32 dB re 1 uPa after TVG
+    starboard: np.ndarray
+    port_quantised: np.ndarray     # uint32, the spec's quantisation
+    starboard_quantised: np.ndarray
+    port_truth: Optional[SideScanTruth]       # with truth=True
+    starboard_truth: Optional[SideScanTruth]
+    X_WS_port: np.ndarray          # 4 x 4 transducer poses in NED
+    X_WS_starboard: np.ndarray
+    rays_traced: int
+    message: side_scan_pb2.SideScanResult = field(repr=False)
+
+    @classmethod
+    def from_message(cls, m: side_scan_pb2.SideScanResult) -> "SideScanFrame":
+        has_truth = m.HasField("truth")
+        return cls(m.t_s, m.sample_spacing_m, np.array(m.port, dtype=np.float32),
+                   np.array(m.starboard, dtype=np.float32),
+                   np.array(m.port_quantised, dtype=np.uint32),
+                   np.array(m.starboard_quantised, dtype=np.uint32),
+                   SideScanTruth.from_messages(m.truth.port) if has_truth else None,
+                   SideScanTruth.from_messages(m.truth.starboard) if has_truth else None,
+                   matrix_from_pose(m.port_pose_ned), matrix_from_pose(m.starboard_pose_ned),
+                   m.rays_traced, m)
+
+
+# One row per beam.
+MULTIBEAM_BEAM_DTYPE = np.dtype([
+    ("angle_rad", np.float64),            # across-track angle in the sensor frame
+    ("range_m", np.float64),              # slant range of the detection
+    ("two_way_travel_time_s", np.float64),
+    ("point_body_m", np.float64, (3,)),   # detection in the body frame B (FRD), m
+    ("point_ned_m", np.float64, (3,)),    # detection in NED, m
+    ("intensity_db", np.float32),
+    ("valid", np.bool_),
+    ("quality", np.uint32),
+    ("object_id", np.uint32),             # 0 = seabed
+])
+
+
+@dataclass
+class MultibeamFrame:
+    """One multibeam ping."""
+    t_s: float
+    beams: np.ndarray              # structured, MULTIBEAM_BEAM_DTYPE; NaN points when invalid
+    bin_size_m: float
+    water_column_db: np.ndarray    # float32 (beams, bins) when the spec asks for it, else (0, 0)
+    X_WS: np.ndarray
+    rays_traced: int
+    message: multibeam_pb2.MultibeamResult = field(repr=False)
+
+    @classmethod
+    def from_message(cls, m: multibeam_pb2.MultibeamResult) -> "MultibeamFrame":
+        beams = np.zeros(len(m.beams), dtype=MULTIBEAM_BEAM_DTYPE)
+        for k, b in enumerate(m.beams):
+            body = b.point_body_m if len(b.point_body_m) == 3 else (np.nan,) * 3
+            ned = b.point_ned_m if len(b.point_ned_m) == 3 else (np.nan,) * 3
+            beams[k] = (b.angle_rad, b.range_m, b.two_way_travel_time_s, body, ned,
+                        b.intensity_db, b.valid, b.quality, b.object_id)
+        water = np.array(m.water_column_db, dtype=np.float32)
+        water = water.reshape(len(m.beams), m.bin_count) if water.size else np.zeros((0, 0), np.float32)
+        return cls(m.t_s, beams, m.bin_size_m, water, matrix_from_pose(m.sensor_pose_ned),
+                   m.rays_traced, m)
+
+
+@dataclass
+class CameraFrame:
+    """One camera frame, rows top-down."""
+    t_s: float
+    rgb: Optional[np.ndarray]      # uint8 (height, width, 3); None when the frame came encoded
+    depth: Optional[np.ndarray]    # float32 (height, width) m along the optical axis; 0 = nothing
+    mask: Optional[np.ndarray]     # uint16 (height, width) object id; 0 seabed, 65535 open water
+    X_WC: np.ndarray               # 4 x 4 pose of the optical frame in NED
+    message: camera_pb2.CameraResult = field(repr=False)  # .image: PNG/JPEG bytes if encoded
+
+    @classmethod
+    def from_message(cls, m: camera_pb2.CameraResult) -> "CameraFrame":
+        h, w = m.height_px, m.width_px
+        # RenderClient asks for RAW; a run's frames (Env) come as the scenario encodes them.
+        rgb = (np.frombuffer(m.image, dtype=np.uint8).reshape(h, w, 3)
+               if m.encoding == camera_pb2.IMAGE_ENCODING_RAW else None)
+        depth = np.frombuffer(m.depth, dtype="<f4").reshape(h, w) if m.depth else None
+        mask = np.frombuffer(m.mask, dtype="<u2").reshape(h, w) if m.mask else None
+        return cls(m.t_s, rgb, depth, mask, matrix_from_pose(m.camera_pose_ned), m)
+
+
+def frame_from_result(result) -> object:
+    """The frame of a RenderResult (the stream's answer), by its sensor."""
+    kind = result.WhichOneof("sensor")
+    message = getattr(result, kind)
+    return {"echo_sounder": EchoSounderFrame, "side_scan": SideScanFrame,
+            "multibeam": MultibeamFrame, "camera": CameraFrame}[kind].from_message(message)
