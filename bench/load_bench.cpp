@@ -41,6 +41,7 @@
 #include "bathyray/v1/render_service.grpc.pb.h"
 #include "bench/bench_suite.h"
 #include "bench/spawned_servers.h"
+#include "proto/scene_upload.h"
 #include "render_server/camera/camera_frame.h"
 #include "render_server/camera/shader_program.h"
 #include "render_server/scene/scene_builder.h"
@@ -475,6 +476,36 @@ std::shared_ptr<v1::SceneInfo> LoadSceneEverywhere(
   return std::make_shared<v1::SceneInfo>(infos[0]);
 }
 
+// --dump-requests DIR: the workload for another client (bench/python_render_many.py):
+// DIR/scene_bundle.pb (the SceneDescription, files inline), DIR/scene_id.txt and
+// DIR/requests.pb, the first 500 requests of stream 0 of each sensor, each preceded by
+// its size as a little-endian uint32.
+int DumpRequests(const Options& o, const std::filesystem::path& dir) {
+  std::vector<SensorCase> sensors;
+  for (const std::string& name : o.sensors) sensors.push_back(MakeSensorCase(name));
+  const v1::SceneDescription description = SuiteTerrainDescription(o.cells);
+  const std::string scene_id = ComputeSceneId(description);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "scene_bundle.pb", std::ios::binary) << description.SerializeAsString();
+  std::ofstream(dir / "scene_id.txt") << scene_id << "\n";
+  std::ofstream out(dir / "requests.pb", std::ios::binary);
+  std::vector<v1::RenderRequest> templates = SensorRequests(sensors, scene_id);
+  for (uint64_t k = 0; k < 500; ++k) {
+    v1::RenderRequest request = templates[k % templates.size()];
+    PoseRequest(o.cells, 0, k, &request);
+    const std::string bytes = request.SerializeAsString();
+    const uint32_t size = static_cast<uint32_t>(bytes.size());
+    const char le[4] = {static_cast<char>(size & 0xff), static_cast<char>((size >> 8) & 0xff),
+                        static_cast<char>((size >> 16) & 0xff), static_cast<char>(size >> 24)};
+    out.write(le, 4);
+    out << bytes;
+  }
+  out.close();
+  if (!out) throw std::runtime_error("--dump-requests: cannot write " + dir.string());
+  std::printf("load_bench: wrote the workload to %s\n", dir.string().c_str());
+  return 0;
+}
+
 int Run(const Options& o) {
   std::vector<SensorCase> sensors;
   for (const std::string& name : o.sensors) sensors.push_back(MakeSensorCase(name));
@@ -747,6 +778,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(16, 4001))
       ->capture_default_str();
   app.add_option("--json", o.json_file, "write the results as JSON to FILE");
+  std::string dump_dir;
+  app.add_option("--dump-requests", dump_dir,
+                 "write the scene bundle and 500 requests to DIR for another client, and exit");
   server_opt->excludes(embedded_opt)->excludes(direct_opt)->excludes(spawn_opt);
   embedded_opt->excludes(direct_opt)->excludes(spawn_opt);
   direct_opt->excludes(spawn_opt);
@@ -755,6 +789,7 @@ int main(int argc, char** argv) {
     o.servers = bathyray::load::SplitList(servers);
     o.sensors = bathyray::load::SplitList(sensors);
     if (o.sensors.empty()) throw std::invalid_argument("--sensor: no sensor given");
+    if (!dump_dir.empty()) return bathyray::load::DumpRequests(o, dump_dir);
     if (o.servers.empty() && !o.embedded && !o.direct && o.spawn_servers == 0) {
       throw std::invalid_argument(
           "give one of --server LIST, --spawn-servers K, --embedded or --direct");

@@ -17,8 +17,9 @@ from bathyray.pose import matrix_from_pose
 from bathyray.v1 import camera_pb2, echo_sounder_pb2, multibeam_pb2, side_scan_pb2
 
 
-def _points(values, count: int) -> np.ndarray:
-    return np.array(values, dtype=np.float64).reshape(count, 3) if count else np.zeros((0, 3))
+def _array(values, dtype) -> np.ndarray:
+    """A repeated scalar field as an array (np.fromiter: about twice np.array's speed)."""
+    return np.fromiter(values, dtype=dtype, count=len(values))
 
 
 @dataclass
@@ -40,8 +41,8 @@ class EchoSounderFrame:
     @classmethod
     def from_message(cls, m: echo_sounder_pb2.EchoSounderResult) -> "EchoSounderFrame":
         return cls(m.t_s, m.has_return, m.range_m,
-                   m.two_way_travel_time_s, np.array(m.hit_ned_m, dtype=np.float64),
-                   m.object_id, np.array(m.envelope, dtype=np.float32), m.bin_size_m,
+                   m.two_way_travel_time_s, _array(m.hit_ned_m, np.float64),
+                   m.object_id, _array(m.envelope, np.float32), m.bin_size_m,
                    m.rays_traced, m.rays_hit, matrix_from_pose(m.sensor_pose_ned), m)
 
 
@@ -85,10 +86,10 @@ class SideScanFrame:
     @classmethod
     def from_message(cls, m: side_scan_pb2.SideScanResult) -> "SideScanFrame":
         has_truth = m.HasField("truth")
-        return cls(m.t_s, m.sample_spacing_m, np.array(m.port, dtype=np.float32),
-                   np.array(m.starboard, dtype=np.float32),
-                   np.array(m.port_quantised, dtype=np.uint32),
-                   np.array(m.starboard_quantised, dtype=np.uint32),
+        return cls(m.t_s, m.sample_spacing_m, _array(m.port, np.float32),
+                   _array(m.starboard, np.float32),
+                   _array(m.port_quantised, np.uint32),
+                   _array(m.starboard_quantised, np.uint32),
                    SideScanTruth.from_messages(m.truth.port) if has_truth else None,
                    SideScanTruth.from_messages(m.truth.starboard) if has_truth else None,
                    matrix_from_pose(m.port_pose_ned), matrix_from_pose(m.starboard_pose_ned),
@@ -128,7 +129,7 @@ class MultibeamFrame:
             ned = b.point_ned_m if len(b.point_ned_m) == 3 else (np.nan,) * 3
             beams[k] = (b.angle_rad, b.range_m, b.two_way_travel_time_s, body, ned,
                         b.intensity_db, b.valid, b.quality, b.object_id)
-        water = np.array(m.water_column_db, dtype=np.float32)
+        water = _array(m.water_column_db, np.float32)
         water = water.reshape(len(m.beams), m.bin_count) if water.size else np.zeros((0, 0), np.float32)
         return cls(m.t_s, beams, m.bin_size_m, water, matrix_from_pose(m.sensor_pose_ned),
                    m.rays_traced, m)
