@@ -121,6 +121,20 @@ class RenderClient:
                 certificate_chain=_read(tls.cert_file, "tls.cert_file"))
             self._channel = grpc.secure_channel(target, credentials, options=options)
         self._stub = render_service_pb2_grpc.RenderServiceStub(self._channel)
+        # Frames come back as bytes, parsed here: their packed arrays are read straight
+        # from the bytes (bathyray.wire).
+        self._raw_calls = {
+            name: self._channel.unary_unary(f"/bathyray.v1.RenderService/{name}",
+                                            request_serializer=request.SerializeToString,
+                                            response_deserializer=None)
+            for name, request in (("RenderEchoSounder", echo_sounder_pb2.EchoSounderRequest),
+                                  ("RenderSideScan", side_scan_pb2.SideScanRequest),
+                                  ("RenderMultibeam", multibeam_pb2.MultibeamRequest),
+                                  ("RenderCamera", camera_pb2.CameraRequest))}
+        self._raw_stream = self._channel.stream_stream(
+            "/bathyray.v1.RenderService/RenderStream",
+            request_serializer=render_service_pb2.RenderRequest.SerializeToString,
+            response_deserializer=None)
         self._metadata = (("authorization", f"Bearer {token}"),) if token else ()
         self._timeout_s = timeout_s
         self._scenes: Dict[str, Scene] = {}
@@ -206,29 +220,28 @@ class RenderClient:
         """One camera frame (RenderCamera), RAW RGB; depth=True, mask=True add those."""
         return self._render(self.request("camera", scene, pose_ned, **kwargs))
 
-    _UNARY = {"echo_sounder": ("RenderEchoSounder", echo_sounder_pb2.EchoSounderRequest),
-              "side_scan": ("RenderSideScan", side_scan_pb2.SideScanRequest),
-              "multibeam": ("RenderMultibeam", multibeam_pb2.MultibeamRequest),
-              "camera": ("RenderCamera", camera_pb2.CameraRequest)}
+    _UNARY = {"echo_sounder": ("RenderEchoSounder", EchoSounderFrame,
+                               echo_sounder_pb2.EchoSounderResult),
+              "side_scan": ("RenderSideScan", SideScanFrame, side_scan_pb2.SideScanResult),
+              "multibeam": ("RenderMultibeam", MultibeamFrame, multibeam_pb2.MultibeamResult),
+              "camera": ("RenderCamera", CameraFrame, camera_pb2.CameraResult)}
 
     def _render(self, request: FrameRequest):
-        rpc_name, _ = self._UNARY[request.sensor]
-        rpc = getattr(self._stub, rpc_name)
+        rpc_name, frame_class, result_class = self._UNARY[request.sensor]
+        rpc = self._raw_calls[rpc_name]
         body = getattr(request.message, request.sensor)
         # round_robin may send the frame to a server without the scene (NOT_FOUND): load
         # it there and ask again; 2 x servers + 1 attempts reach one that holds it.
         attempts = 2 * self._server_count + 1
         for attempt in itertools.count(1):
             try:
-                result = rpc(body, timeout=self._timeout_s, metadata=self._metadata)
+                raw = rpc(body, timeout=self._timeout_s, metadata=self._metadata)
                 break
             except grpc.RpcError as e:
                 if e.code() != grpc.StatusCode.NOT_FOUND or attempt >= attempts:
                     raise BathyrayError.from_rpc(rpc_name, e) from None
                 self._upload(request.scene)
-        wrapped = render_service_pb2.RenderResult()
-        getattr(wrapped, request.sensor).CopyFrom(result)
-        return frame_from_result(wrapped)
+        return frame_class.from_message(result_class.FromString(raw), (raw, 0, len(raw)))
 
     # -- many frames ----------------------------------------------------------------
     def render_many(self, requests: Iterable[FrameRequest], window: int = 32) -> Iterator:
@@ -250,12 +263,12 @@ class RenderClient:
 
         timeout_ms = int(self._timeout_s * 1000)
         try:
-            responses = self._stub.RenderStream(messages(), metadata=self._metadata)
+            responses = self._raw_stream(messages(), metadata=self._metadata)
         except grpc.RpcError as e:  # pragma: no cover - the call starts lazily
             raise BathyrayError.from_rpc("RenderStream", e) from None
         source = iter(requests)
         sent: Dict[int, FrameRequest] = {}
-        results: Dict[int, render_service_pb2.RenderResult] = {}
+        results: Dict[int, tuple] = {}
         sends: Dict[int, int] = {}
         upload_sequence = itertools.count(_UPLOAD_SEQUENCE_BASE)
         next_index = 0      # next request to send
@@ -296,7 +309,8 @@ class RenderClient:
                 fill()
             if not sent:
                 return
-            for result in responses:
+            for raw in responses:
+                result = render_service_pb2.RenderResult.FromString(raw)
                 if result.sequence >= _UPLOAD_SEQUENCE_BASE:
                     if result.status_code != 0:
                         raise BathyrayError.from_status("scene upload on RenderStream",
@@ -311,13 +325,13 @@ class RenderClient:
                     send(index, request)
                     continue
                 del sent[index]
-                results[index] = result
+                results[index] = (result, raw)
                 while next_yield in results:
-                    ready = results.pop(next_yield)
+                    ready, ready_raw = results.pop(next_yield)
                     if ready.status_code != 0:
-                        raise BathyrayError.from_status(f"frame {next_yield} ({request.sensor})",
+                        raise BathyrayError.from_status(f"frame {next_yield}",
                                                         ready.status_code, ready.status_message)
-                    yield frame_from_result(ready)
+                    yield frame_from_result(ready, ready_raw)
                     next_yield += 1
                 fill()
                 if exhausted and not sent:

@@ -13,13 +13,38 @@ from typing import Optional
 
 import numpy as np
 
+from bathyray import wire
 from bathyray.pose import matrix_from_pose
 from bathyray.v1 import camera_pb2, echo_sounder_pb2, multibeam_pb2, side_scan_pb2
+
+
+# The serialized result message a frame was parsed from, when the caller has it:
+# (bytes, start, end). Its packed fields are then read from the bytes (bathyray.wire).
+Wire = Optional[tuple]
 
 
 def _array(values, dtype) -> np.ndarray:
     """A repeated scalar field as an array (np.fromiter: about twice np.array's speed)."""
     return np.fromiter(values, dtype=dtype, count=len(values))
+
+
+class _Packed:
+    """Packed repeated fields of one serialized message, or of its parsed form."""
+
+    def __init__(self, message, raw: Wire) -> None:
+        self._message = message
+        self._raw = raw
+        self._spans = wire.length_delimited(*raw) if raw is not None else None
+
+    def floats(self, name: str, number: int, dtype: str = "<f4") -> np.ndarray:
+        if self._raw is None:
+            return _array(getattr(self._message, name), np.dtype(dtype).newbyteorder("="))
+        return wire.packed_fixed(self._raw[0], self._spans.get(number, []), dtype)
+
+    def varints(self, name: str, number: int, dtype) -> np.ndarray:
+        if self._raw is None:
+            return _array(getattr(self._message, name), dtype)
+        return wire.packed_varint(self._raw[0], self._spans.get(number, []), dtype)
 
 
 @dataclass
@@ -39,10 +64,12 @@ class EchoSounderFrame:
     message: echo_sounder_pb2.EchoSounderResult = field(repr=False)
 
     @classmethod
-    def from_message(cls, m: echo_sounder_pb2.EchoSounderResult) -> "EchoSounderFrame":
+    def from_message(cls, m: echo_sounder_pb2.EchoSounderResult,
+                     raw: Wire = None) -> "EchoSounderFrame":
+        packed = _Packed(m, raw)
         return cls(m.t_s, m.has_return, m.range_m,
-                   m.two_way_travel_time_s, _array(m.hit_ned_m, np.float64),
-                   m.object_id, _array(m.envelope, np.float32), m.bin_size_m,
+                   m.two_way_travel_time_s, packed.floats("hit_ned_m", 5, "<f8"),
+                   m.object_id, packed.floats("envelope", 7), m.bin_size_m,
                    m.rays_traced, m.rays_hit, matrix_from_pose(m.sensor_pose_ned), m)
 
 
@@ -84,12 +111,13 @@ class SideScanFrame:
     message: side_scan_pb2.SideScanResult = field(repr=False)
 
     @classmethod
-    def from_message(cls, m: side_scan_pb2.SideScanResult) -> "SideScanFrame":
+    def from_message(cls, m: side_scan_pb2.SideScanResult, raw: Wire = None) -> "SideScanFrame":
         has_truth = m.HasField("truth")
-        return cls(m.t_s, m.sample_spacing_m, _array(m.port, np.float32),
-                   _array(m.starboard, np.float32),
-                   _array(m.port_quantised, np.uint32),
-                   _array(m.starboard_quantised, np.uint32),
+        packed = _Packed(m, raw)
+        return cls(m.t_s, m.sample_spacing_m, packed.floats("port", 3),
+                   packed.floats("starboard", 4),
+                   packed.varints("port_quantised", 5, np.uint32),
+                   packed.varints("starboard_quantised", 6, np.uint32),
                    SideScanTruth.from_messages(m.truth.port) if has_truth else None,
                    SideScanTruth.from_messages(m.truth.starboard) if has_truth else None,
                    matrix_from_pose(m.port_pose_ned), matrix_from_pose(m.starboard_pose_ned),
@@ -122,14 +150,14 @@ class MultibeamFrame:
     message: multibeam_pb2.MultibeamResult = field(repr=False)
 
     @classmethod
-    def from_message(cls, m: multibeam_pb2.MultibeamResult) -> "MultibeamFrame":
+    def from_message(cls, m: multibeam_pb2.MultibeamResult, raw: Wire = None) -> "MultibeamFrame":
         beams = np.zeros(len(m.beams), dtype=MULTIBEAM_BEAM_DTYPE)
         for k, b in enumerate(m.beams):
             body = b.point_body_m if len(b.point_body_m) == 3 else (np.nan,) * 3
             ned = b.point_ned_m if len(b.point_ned_m) == 3 else (np.nan,) * 3
             beams[k] = (b.angle_rad, b.range_m, b.two_way_travel_time_s, body, ned,
                         b.intensity_db, b.valid, b.quality, b.object_id)
-        water = _array(m.water_column_db, np.float32)
+        water = _Packed(m, raw).floats("water_column_db", 5)
         water = water.reshape(len(m.beams), m.bin_count) if water.size else np.zeros((0, 0), np.float32)
         return cls(m.t_s, beams, m.bin_size_m, water, matrix_from_pose(m.sensor_pose_ned),
                    m.rays_traced, m)
@@ -146,7 +174,7 @@ class CameraFrame:
     message: camera_pb2.CameraResult = field(repr=False)  # .image: PNG/JPEG bytes if encoded
 
     @classmethod
-    def from_message(cls, m: camera_pb2.CameraResult) -> "CameraFrame":
+    def from_message(cls, m: camera_pb2.CameraResult, raw: Wire = None) -> "CameraFrame":
         h, w = m.height_px, m.width_px
         # RenderClient asks for RAW; a run's frames (Env) come as the scenario encodes them.
         rgb = (np.frombuffer(m.image, dtype=np.uint8).reshape(h, w, 3)
@@ -156,9 +184,17 @@ class CameraFrame:
         return cls(m.t_s, rgb, depth, mask, matrix_from_pose(m.camera_pose_ned), m)
 
 
-def frame_from_result(result) -> object:
-    """The frame of a RenderResult (the stream's answer), by its sensor."""
+_FRAMES = {"echo_sounder": (EchoSounderFrame, 4), "side_scan": (SideScanFrame, 5),
+           "multibeam": (MultibeamFrame, 6), "camera": (CameraFrame, 7)}
+
+
+def frame_from_result(result, raw: Optional[bytes] = None) -> object:
+    """The frame of a RenderResult (the stream's answer), by its sensor; raw: the bytes
+    result was parsed from (faster arrays)."""
     kind = result.WhichOneof("sensor")
-    message = getattr(result, kind)
-    return {"echo_sounder": EchoSounderFrame, "side_scan": SideScanFrame,
-            "multibeam": MultibeamFrame, "camera": CameraFrame}[kind].from_message(message)
+    frame_class, number = _FRAMES[kind]
+    sub = None
+    if raw is not None:
+        spans = wire.length_delimited(raw).get(number)
+        sub = (raw, spans[-1][0], spans[-1][1]) if spans else None
+    return frame_class.from_message(getattr(result, kind), sub)
