@@ -21,7 +21,7 @@ Vector6d FinWrench(const FinModel& fin, double delta_rad, const Vector6d& nu_r_B
   const double u_e2 = u_x * u_x + u_l * u_l;
   Vector6d wrench = Vector6d::Zero();
   if (u_e2 == 0.0) return wrench;
-  const double alpha = delta_rad - std::atan2(u_l, u_x);
+  const double alpha = fin.ignore_flow_incidence ? delta_rad : delta_rad - std::atan2(u_l, u_x);
   const double q_a = 0.5 * water_density_kgpm3 * fin.area_m2 * u_e2;
   const double c_l = FinLiftCoefficient(fin, alpha);
   const double alpha_drag = fin.stall_angle_rad > 0.0

@@ -4,7 +4,9 @@
 //   U_e^2   = (v_f . x_B)^2 + (v_f . l)^2        water-relative flow at the fin in the
 //                                                plane of body x and the lift direction l
 //   alpha_e = delta - atan2(v_f . l, v_f . x_B)  effective angle of attack (SubSim's
-//                                                effective fin angle)
+//                                                effective fin angle), or delta alone
+//                                                with ignore_flow_incidence (Fossen's
+//                                                remus100.py: Y_r = -q A C_L' delta_r)
 //   C_L     = C_L' alpha_e, held at +-C_L' alpha_stall beyond the stall angle
 //   F_B     = 1/2 rho A U_e^2 (C_L l - C_L' alpha_e^2 x_B)   (Fossen's fin drag X = -q A C_L' delta^2)
 // with v_f = v_r + omega x r_fin the fin's water-relative velocity, in B; the wrench is
@@ -33,6 +35,7 @@ struct FinModel {
   double max_angle_rad = 0.0;
   double max_rate_radps = 0.0;   // 0 = unlimited
   double time_constant_s = 0.0;  // 0 = instant
+  bool ignore_flow_incidence = false;
 };
 
 // C_L(alpha) with the stall limit.

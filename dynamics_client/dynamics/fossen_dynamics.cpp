@@ -50,7 +50,7 @@ Vector6d HydrodynamicForce(const VehicleModel& model, const Vector6d& nu_r_B,
       const double decay = std::exp(-model.hull.speed_decay_s_per_m * nu_r_B.head<3>().norm());
       d(0) *= decay;
       d(1) *= decay;
-      d(5) *= decay;
+      if (!model.hull.constant_yaw_damping) d(5) *= decay;
     }
     out += d.cwiseProduct(nu_r_B);
     out -= HullLiftDrag(model.hull, nu_r_B, water_density_kgpm3);

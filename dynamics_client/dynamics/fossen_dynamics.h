@@ -50,8 +50,8 @@ Vector6d CoriolisAddedMassRelative(const VehicleModel& model, const Vector6d& nu
 
 // The water-relative hydrodynamic generalised force on the left of the equation,
 //   C_A(nu_r) nu_r + D(nu_r) nu_r - tau_hull(nu_r),
-// with D the file's damping plus the hull's linear damping (its surge, sway and yaw
-// terms times exp(-speed_decay |v_r|)) and tau_hull the hull's axial drag, lift and
+// with D the file's damping plus the hull's linear damping (its surge, sway and, unless
+// constant_yaw_damping, yaw terms times exp(-speed_decay |v_r|)) and tau_hull the hull's axial drag, lift and
 // cross-flow drag (hull.h) at water density rho.
 Vector6d HydrodynamicForce(const VehicleModel& model, const Vector6d& nu_r_B,
                            double water_density_kgpm3);

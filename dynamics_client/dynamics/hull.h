@@ -36,9 +36,11 @@ struct HullModel {
   bool cross_flow_drag = false;
   // Hoerner's C_d2D for this hull (HoernerCrossFlowCoefficient(D, D)), set with it.
   double cross_flow_coefficient = 0.0;
-  // Low-speed linear damping (diagonal) and its decay with speed on surge, sway, yaw.
+  // Low-speed linear damping (diagonal) and its decay with speed on surge, sway and,
+  // unless constant_yaw_damping, yaw.
   Vector6d linear_damping_diagonal = Vector6d::Zero();
   double speed_decay_s_per_m = 0.0;
+  bool constant_yaw_damping = false;
   // Fossen's remus100.py zeroes the Munk moments of C_A (only linear damping balances
   // them there); true reproduces his model.
   bool drop_munk_moments = false;

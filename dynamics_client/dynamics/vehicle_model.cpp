@@ -279,6 +279,7 @@ FinModel ReadFin(const v1::FinSpec& spec, const std::string& path) {
   f.max_angle_rad = spec.max_angle_rad();
   f.max_rate_radps = spec.max_rate_radps();
   f.time_constant_s = spec.time_constant_s();
+  f.ignore_flow_incidence = spec.ignore_flow_incidence();
   return f;
 }
 
@@ -490,6 +491,7 @@ VehicleModel MakeVehicleModel(const v1::VehicleSpec& spec) {
     }
     RequireNonNegative(d.speed_decay_s_per_m(), "hull.damping.speed_decay_s_per_m");
     model.hull.speed_decay_s_per_m = d.speed_decay_s_per_m();
+    model.hull.constant_yaw_damping = d.constant_yaw_damping();
   }
   if (model.has_hull) {
     model.hull_height_m = model.hull.diameter_m;

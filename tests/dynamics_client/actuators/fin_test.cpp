@@ -1,5 +1,6 @@
 // Fin lift (SubSim / Fossen): linear in the effective angle below stall, held beyond
-// it, moment r x F, the flow's incidence, and the angle's lag and limits.
+// it, moment r x F, the flow's incidence (or Fossen's angle alone), and the angle's lag
+// and limits.
 #include "dynamics_client/actuators/fin.h"
 
 #include <cmath>
@@ -65,6 +66,20 @@ TEST(FinTest, IncidenceFromYawRateOpposesTheTurn) {
   const double u_e2 = 4.0 + 0.16 * 0.16;
   EXPECT_NEAR(w(1), -0.5 * kRho * 0.005 * u_e2 * 0.5 * alpha, 1e-12);
   EXPECT_LT(w(5), 0.0);
+}
+
+TEST(FinTest, IgnoringTheIncidenceLiftsWithTheFinAngleAlone) {
+  FinModel f = Rudder();
+  f.ignore_flow_incidence = true;
+  Vector6d nu = Surge(2.0);
+  nu(5) = 0.2;
+  // Fossen's Y_r = -1/2 rho U^2 A C_L' delta, U the flow speed at the fin.
+  const double u_e2 = 4.0 + 0.16 * 0.16;
+  const Vector6d turning = FinWrench(f, 0.1, nu, kRho);
+  EXPECT_NEAR(turning(1), -0.5 * kRho * 0.005 * u_e2 * 0.5 * 0.1, 1e-12);
+  EXPECT_NEAR(turning(0), -0.5 * kRho * 0.005 * u_e2 * 0.5 * 0.1 * 0.1, 1e-12);
+  // At zero angle the yaw rate gives no force: the fin does not damp the turn.
+  EXPECT_EQ(FinWrench(f, 0.0, nu, kRho)(1), 0.0);
 }
 
 TEST(FinTest, AngleRateIsLaggedAndLimited) {

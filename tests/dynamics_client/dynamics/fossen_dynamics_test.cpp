@@ -260,5 +260,24 @@ TEST(FossenDynamicsTest, BodyAccelerationSatisfiesTheEquationOfMotion) {
   }
 }
 
+TEST(FossenDynamicsTest, HullLinearDampingDecaysWithSpeedExceptAConstantYawTerm) {
+  // Only the hull's linear damping, no mass coupling: HydrodynamicForce is d .* nu_r.
+  VehicleModel model;
+  model.has_hull = true;
+  model.hull.linear_damping_diagonal << 1.0, 2.0, 3.0, 4.0, 5.0, 6.0;
+  model.hull.speed_decay_s_per_m = 3.0;
+  Vector6d nu = Vector6d::Zero();
+  nu << 0.6, 0.0, 0.8, 0.0, 0.0, 0.5;  // |v_r| = 1 m/s
+  const double decay = std::exp(-3.0);
+  const Vector6d decaying = HydrodynamicForce(model, nu, 1026.0);
+  EXPECT_NEAR(decaying(0), 1.0 * decay * 0.6, 1e-12);
+  EXPECT_NEAR(decaying(2), 3.0 * 0.8, 1e-12);
+  EXPECT_NEAR(decaying(5), 6.0 * decay * 0.5, 1e-12);
+  model.hull.constant_yaw_damping = true;
+  const Vector6d constant_yaw = HydrodynamicForce(model, nu, 1026.0);
+  EXPECT_NEAR(constant_yaw(0), 1.0 * decay * 0.6, 1e-12);
+  EXPECT_NEAR(constant_yaw(5), 6.0 * 0.5, 1e-12);
+}
+
 }  // namespace
 }  // namespace bathyray
