@@ -28,7 +28,7 @@ TEST(CsvWriterTest, NumbersReadBackExactly) {
     EXPECT_EQ(std::stod(cell), v) << cell;
     line_start = line_end + 1;
   }
-  EXPECT_EQ(text.substr(0, 9), "v\n0.1\n0.33");
+  EXPECT_EQ(text.substr(0, 10), "v\n0.1\n0.33");
 }
 
 TEST(CsvWriterTest, WritesHeaderAndRowsWithoutNegativeZero) {
