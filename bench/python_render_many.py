@@ -92,7 +92,7 @@ def main():
         templates = read_requests(os.path.join(folder, "requests.pb"))
         with bathyray.local_server(threads=2) as server, \
                 bathyray.RenderClient(server.address) as client:
-            client._upload(scene)
+            client.upload_scene(scene)
             py, cpp = [], []
             for run in range(args.runs):
                 cpp.append(cpp_rate(load_bench, server.address, args.cells, args.seconds,

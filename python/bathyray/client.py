@@ -163,11 +163,12 @@ class RenderClient:
         """Uploads a scene file or bare terrain by content hash (UploadScene, 1 MiB
         slices) and returns it; a scene the server holds costs only its upload."""
         scene = read_scene(os.fspath(path))
-        self._upload(scene)
+        self.upload_scene(scene)
         self._scenes[scene.path] = scene
         return scene
 
-    def _upload(self, scene: Scene) -> None:
+    def upload_scene(self, scene: Scene) -> None:
+        """Uploads a Scene (its bundle, UploadScene in 1 MiB slices); sets scene.info."""
         try:
             scene.info = self._stub.UploadScene(scene.chunks(), timeout=self._timeout_s,
                                                 metadata=self._metadata)
@@ -240,7 +241,7 @@ class RenderClient:
             except grpc.RpcError as e:
                 if e.code() != grpc.StatusCode.NOT_FOUND or attempt >= attempts:
                     raise BathyrayError.from_rpc(rpc_name, e) from None
-                self._upload(request.scene)
+                self.upload_scene(request.scene)
         return frame_class.from_message(result_class.FromString(raw), (raw, 0, len(raw)))
 
     # -- many frames ----------------------------------------------------------------

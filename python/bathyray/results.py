@@ -96,19 +96,43 @@ class SideScanTruth:
 
 @dataclass
 class SideScanFrame:
-    """One side-scan ping, both channels; index 0 at the transducer."""
+    """One side-scan ping, both channels; index 0 at the transducer.
+
+    ``port_quantised``/``starboard_quantised`` (uint32, the spec's quantisation) and the
+    transducer poses ``X_WS_port``/``X_WS_starboard`` (4 x 4, NED) are decoded on first
+    use: a dataset loop that reads only the dB channels does not pay for them."""
     t_s: float
     sample_spacing_m: float        # slant range per sample: sample k is [k, k+1) * spacing
     port: np.ndarray               # float32 dB re 1 uPa after TVG
     starboard: np.ndarray
-    port_quantised: np.ndarray     # uint32, the spec's quantisation
-    starboard_quantised: np.ndarray
     port_truth: Optional[SideScanTruth]       # with truth=True
     starboard_truth: Optional[SideScanTruth]
-    X_WS_port: np.ndarray          # 4 x 4 transducer poses in NED
-    X_WS_starboard: np.ndarray
     rays_traced: int
     message: side_scan_pb2.SideScanResult = field(repr=False)
+    _packed: "_Packed" = field(repr=False, compare=False, default=None)
+
+    @property
+    def port_quantised(self) -> np.ndarray:
+        return self._lazy("port_quantised", lambda: self._packed.varints("port_quantised", 5, np.uint32))
+
+    @property
+    def starboard_quantised(self) -> np.ndarray:
+        return self._lazy("starboard_quantised",
+                          lambda: self._packed.varints("starboard_quantised", 6, np.uint32))
+
+    @property
+    def X_WS_port(self) -> np.ndarray:
+        return self._lazy("X_WS_port", lambda: matrix_from_pose(self.message.port_pose_ned))
+
+    @property
+    def X_WS_starboard(self) -> np.ndarray:
+        return self._lazy("X_WS_starboard", lambda: matrix_from_pose(self.message.starboard_pose_ned))
+
+    def _lazy(self, name: str, make):
+        cache = self.__dict__.setdefault("_cache", {})
+        if name not in cache:
+            cache[name] = make()
+        return cache[name]
 
     @classmethod
     def from_message(cls, m: side_scan_pb2.SideScanResult, raw: Wire = None) -> "SideScanFrame":
@@ -116,12 +140,9 @@ class SideScanFrame:
         packed = _Packed(m, raw)
         return cls(m.t_s, m.sample_spacing_m, packed.floats("port", 3),
                    packed.floats("starboard", 4),
-                   packed.varints("port_quantised", 5, np.uint32),
-                   packed.varints("starboard_quantised", 6, np.uint32),
                    SideScanTruth.from_messages(m.truth.port) if has_truth else None,
                    SideScanTruth.from_messages(m.truth.starboard) if has_truth else None,
-                   matrix_from_pose(m.port_pose_ned), matrix_from_pose(m.starboard_pose_ned),
-                   m.rays_traced, m)
+                   m.rays_traced, m, packed)
 
 
 # One row per beam.

@@ -63,17 +63,25 @@ def packed_fixed(buf, spans: List[Span], dtype: str) -> np.ndarray:
 
 
 def packed_varint(buf, spans: List[Span], dtype) -> np.ndarray:
-    """A packed uint32/uint64 field, decoded with NumPy (no per-element Python)."""
+    """A packed uint32/uint64 field, decoded with NumPy (no per-element Python): one pass
+    per byte of the longest varint (values below 128 need one, below 16384 two)."""
     parts = []
     for s, e in spans:
         raw = np.frombuffer(buf, dtype=np.uint8, count=e - s, offset=s)
-        if raw.size == 0:
-            continue
         ends = np.flatnonzero(raw < 0x80)
-        starts = np.concatenate(([0], ends[:-1] + 1))
-        position = np.arange(raw.size) - np.repeat(starts, ends - starts + 1)
-        values = (raw & 0x7F).astype(np.uint64) << (7 * position).astype(np.uint64)
-        parts.append(np.add.reduceat(values, starts))
+        if ends.size == raw.size:
+            parts.append(raw.astype(dtype))
+            continue
+        starts = np.empty_like(ends)
+        starts[0] = 0
+        starts[1:] = ends[:-1] + 1
+        lengths = ends - starts + 1
+        low = (raw & 0x7F).astype(np.uint64)
+        values = low[starts]
+        for j in range(1, int(lengths.max())):
+            longer = lengths > j
+            values[longer] |= low[starts[longer] + j] << np.uint64(7 * j)
+        parts.append(values.astype(dtype))
     if not parts:
         return np.zeros(0, dtype=dtype)
-    return np.concatenate(parts).astype(dtype)
+    return parts[0] if len(parts) == 1 else np.concatenate(parts)

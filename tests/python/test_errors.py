@@ -50,7 +50,7 @@ def test_an_unreachable_server_fails_within_the_deadline():
         scene = bathyray.scene.read_scene(SCENE)
         start = time.monotonic()
         with pytest.raises(bathyray.BathyrayError) as caught:
-            client._upload(scene)  # the first call a frame makes
+            client.upload_scene(scene)  # the first call a frame makes
         elapsed = time.monotonic() - start
     assert caught.value.code in (grpc.StatusCode.UNAVAILABLE, grpc.StatusCode.DEADLINE_EXCEEDED)
     assert elapsed < 2.0 + 3.0  # the deadline, plus process slack on a loaded machine
