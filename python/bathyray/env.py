@@ -15,14 +15,13 @@ import shutil
 import signal
 import subprocess
 import tempfile
-import time
 from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import grpc
 import numpy as np
 
 from bathyray.errors import BathyrayError
-from bathyray.programs import find_program
+from bathyray.programs import find_program, wait_for_port_file
 from bathyray.results import frame_from_result
 from bathyray.v1 import vehicle_service_pb2, vehicle_service_pb2_grpc
 
@@ -95,7 +94,8 @@ class Env:
         self._log_path = os.path.join(self._folder, "run.log")
         with open(self._log_path, "wb") as log:
             self._process = subprocess.Popen(args, stdout=log, stderr=subprocess.STDOUT)
-        port = self._wait_for_port(port_file)
+        port = wait_for_port_file(self._process, port_file, self._startup_timeout_s,
+                                  lambda: f"dynamics_client run ({self._log_tail()})")
         self._channel = grpc.insecure_channel(f"127.0.0.1:{port}")
         stub = vehicle_service_pb2_grpc.VehicleServiceStub(self._channel)
         self._commands = queue.Queue()
@@ -170,23 +170,6 @@ class Env:
             if message is None:
                 return
             yield message
-
-    def _wait_for_port(self, port_file: str) -> int:
-        deadline = time.monotonic() + self._startup_timeout_s
-        while time.monotonic() < deadline:
-            if self._process.poll() is not None:
-                raise BathyrayError(f"dynamics_client run exited with code "
-                                    f"{self._process.returncode}: {self._log_tail()}")
-            try:
-                with open(port_file, encoding="ascii") as f:
-                    text = f.read().strip()
-                if text:
-                    return int(text)
-            except FileNotFoundError:
-                pass
-            time.sleep(0.02)
-        raise BathyrayError(f"the run's control port did not open within "
-                            f"{self._startup_timeout_s} s: {self._log_tail()}")
 
     def _log_tail(self) -> str:
         try:

@@ -7,12 +7,10 @@ import os
 import signal
 import subprocess
 import tempfile
-import time
 from dataclasses import dataclass
 from typing import Iterator, Optional, Sequence
 
-from bathyray.errors import BathyrayError
-from bathyray.programs import find_program
+from bathyray.programs import find_program, wait_for_port_file
 
 
 @dataclass
@@ -48,27 +46,11 @@ def local_server(threads: Optional[int] = None, memory_limit_mb: Optional[int] =
             if log_path:
                 log.close()
         try:
-            port = _wait_for_port(process, port_file, startup_timeout_s)
+            port = wait_for_port_file(process, port_file, startup_timeout_s,
+                                      lambda: "render_server (give log_path= to see its output)")
             yield LocalServer(f"127.0.0.1:{port}", port, process)
         finally:
             _stop(process)
-
-
-def _wait_for_port(process: subprocess.Popen, port_file: str, timeout_s: float) -> int:
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        if process.poll() is not None:
-            raise BathyrayError(f"render_server exited with code {process.returncode} before "
-                                "serving (give log_path= to see why)")
-        try:
-            with open(port_file, encoding="ascii") as f:
-                text = f.read().strip()
-            if text:
-                return int(text)
-        except FileNotFoundError:
-            pass
-        time.sleep(0.02)
-    raise BathyrayError(f"render_server did not start serving within {timeout_s} s")
 
 
 def _stop(process: subprocess.Popen) -> None:

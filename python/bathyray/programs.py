@@ -13,7 +13,8 @@ from __future__ import annotations
 import os
 import shutil
 import subprocess
-from typing import List, Sequence
+import time
+from typing import Callable, List, Sequence
 
 from bathyray.errors import BathyrayError
 
@@ -56,3 +57,24 @@ def run_tool(name: str, args: Sequence[str], what: str) -> str:
         raise BathyrayError(f"{what}: {message} (exit code {completed.returncode})",
                             details=message)
     return completed.stdout
+
+
+def wait_for_port_file(process: subprocess.Popen, port_file: str, timeout_s: float,
+                       describe: Callable[[], str]) -> int:
+    """The port a starting program writes to its --port-file (render_server,
+    dynamics_client --control-port-file); BathyrayError with describe()'s text when the
+    program exits first or timeout_s passes."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if process.poll() is not None:
+            raise BathyrayError(f"{describe()} exited with code {process.returncode} before "
+                                "its port opened")
+        try:
+            with open(port_file, encoding="ascii") as f:
+                text = f.read().strip()
+            if text:
+                return int(text)
+        except FileNotFoundError:
+            pass
+        time.sleep(0.02)
+    raise BathyrayError(f"{describe()} did not open its port within {timeout_s} s")
