@@ -25,4 +25,14 @@ std::string MessageNumber(double value) {
   return buffer;
 }
 
+std::string MessageNumbers(std::initializer_list<double> values) {
+  std::string text = "[";
+  for (const double value : values) {
+    if (text.size() > 1) text += ", ";
+    text += MessageNumber(value);
+  }
+  text += ']';
+  return text;
+}
+
 }  // namespace bathyray

@@ -8,6 +8,7 @@
 // Thread safety: pure functions. Nothing here throws except std::bad_alloc.
 #pragma once
 
+#include <initializer_list>
 #include <string>
 
 namespace bathyray {
@@ -17,5 +18,7 @@ std::string ExactNumber(double value);
 std::string ExactNumber(float value);
 
 std::string MessageNumber(double value);
+// "[1, 2.5, -3]": MessageNumber of each, for messages quoting a list of values.
+std::string MessageNumbers(std::initializer_list<double> values);
 
 }  // namespace bathyray

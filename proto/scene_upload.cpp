@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "proto/content_hash.h"
+#include "proto/number_text.h"
 #include "proto/proto_conversions.h"
 #include "proto/seabed_material.h"
 #include "proto/text_scan.h"
@@ -61,7 +62,49 @@ std::string ValidateMaterialMap(const v1::MaterialMap& map) {
   return {};
 }
 
+std::string ValidateGeoFields(const v1::Terrain& terrain) {
+  const bool gdal = ReadsTerrainWithGdal(terrain);
+  const auto only_gdal = [&](const char* field) {
+    return std::string("scene.terrain.") + field + " is only for rasters GDAL reads, not " +
+           Quoted(terrain.file().name());
+  };
+  if (terrain.has_bounds()) {
+    if (!gdal) return only_gdal("bounds");
+    const v1::RasterBounds& b = terrain.bounds();
+    if (!(std::isfinite(b.x_min()) && std::isfinite(b.y_min()) && std::isfinite(b.x_max()) &&
+          std::isfinite(b.y_max()) && b.x_min() < b.x_max() && b.y_min() < b.y_max())) {
+      std::string error = "scene.terrain.bounds ";
+      error += MessageNumbers({b.x_min(), b.y_min(), b.x_max(), b.y_max()});
+      error += " must be finite with x_min < x_max and y_min < y_max";
+      return error;
+    }
+  }
+  if (terrain.overview_level() != 0 && !gdal) return only_gdal("overview_level");
+  if (!terrain.crs().empty() && !gdal) return only_gdal("crs");
+  if (terrain.has_geo_origin()) {
+    if (!gdal) return only_gdal("geo_origin");
+    const v1::GeoPoint& origin = terrain.geo_origin();
+    if (!(std::abs(origin.lat_deg()) <= 90.0) || !(std::abs(origin.lon_deg()) <= 180.0)) {
+      std::string error = "scene.terrain.geo_origin (lat_deg ";
+      error += MessageNumber(origin.lat_deg());
+      error += ", lon_deg ";
+      error += MessageNumber(origin.lon_deg());
+      error += ") must lie within [-90, 90] x [-180, 180]";
+      return error;
+    }
+  }
+  return {};
+}
+
 }  // namespace
+
+bool ReadsTerrainWithGdal(const v1::Terrain& terrain) {
+  const std::string extension = LowercaseExtension(terrain.file().name());
+  if (extension == ".png" || extension == ".xyz" || extension == ".csv") return false;
+  if (extension != ".asc") return true;
+  return terrain.has_bounds() || terrain.overview_level() != 0 || !terrain.crs().empty() ||
+         terrain.has_geo_origin();
+}
 
 std::string ValidateSceneDescription(const v1::SceneDescription& scene) {
   if (!scene.has_terrain() || scene.terrain().file().name().empty()) {
@@ -78,6 +121,7 @@ std::string ValidateSceneDescription(const v1::SceneDescription& scene) {
     return "scene.terrain.material '" + scene.terrain().material() +
            "' is unknown (known: " + KnownMaterialNames() + ")";
   }
+  if (std::string error = ValidateGeoFields(scene.terrain()); !error.empty()) return error;
   if (scene.terrain().has_material_map()) {
     std::string error = ValidateMaterialMap(scene.terrain().material_map());
     if (!error.empty()) return error;
@@ -123,6 +167,28 @@ std::string ComputeSceneId(const v1::SceneDescription& scene) {
     HashFile(map.file(), &hasher);
     hasher.AddUint(static_cast<uint64_t>(map.materials_size()));
     for (const std::string& material : map.materials()) hasher.Add(material);
+  }
+  // Each only when set, so that the ids of scenes without them stay what they were.
+  const v1::Terrain& terrain = scene.terrain();
+  if (terrain.has_bounds()) {
+    hasher.Add("bounds");
+    for (double value : {terrain.bounds().x_min(), terrain.bounds().y_min(), terrain.bounds().x_max(),
+                         terrain.bounds().y_max()}) {
+      hasher.AddDouble(value);
+    }
+  }
+  if (terrain.overview_level() != 0) {
+    hasher.Add("overview_level");
+    hasher.AddUint(terrain.overview_level());
+  }
+  if (!terrain.crs().empty()) {
+    hasher.Add("crs");
+    hasher.Add(terrain.crs());
+  }
+  if (terrain.has_geo_origin()) {
+    hasher.Add("geo_origin");
+    hasher.AddDouble(terrain.geo_origin().lat_deg());
+    hasher.AddDouble(terrain.geo_origin().lon_deg());
   }
   hasher.AddUint(static_cast<uint64_t>(scene.objects_size()));
   for (const v1::SceneObject& object : scene.objects()) {

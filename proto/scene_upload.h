@@ -21,15 +21,24 @@ namespace bathyray {
 // Largest MaterialMap.materials list accepted (the class codes are stored as int16).
 inline constexpr int kMaxMaterialClasses = 256;
 
+// True when the terrain is read with GDAL: every extension but .png, .xyz and .csv, and
+// an .asc only when bounds, overview_level, crs or geo_origin is set (so .asc scenes
+// without them keep their reader and their ids).
+bool ReadsTerrainWithGdal(const v1::Terrain& terrain);
+
 // "" or a message naming the field: terrain given, object ids >= 1 and unique, poses
 // finite with unit quaternions, scale >= 0, every file with content; a material map
 // (when set) is a .asc file without sidecar and its materials are 1 to 256 names of
 // mud, sand, gravel, rock. The map's cells are checked by BuildScene, which parses it.
+// bounds, overview_level, crs and geo_origin only for a terrain GDAL reads; bounds finite
+// with min < max, geo_origin within [-90, 90] x [-180, 180]. Whether crs names a CRS is
+// checked by the reader (PROJ).
 std::string ValidateSceneDescription(const v1::SceneDescription& scene);
 
 // SHA-256 over the canonical content (file extensions and bytes, placement numbers,
 // object ids, poses, scales, materials; not the scene name). Needs resolved files.
-// A material map adds its file and material names; scenes without one keep their ids.
+// A material map adds its file and material names, and bounds, overview_level, crs and
+// geo_origin are added when set; scenes without them keep their ids.
 std::string ComputeSceneId(const v1::SceneDescription& scene);
 
 // True when id is 64 lower-case hex characters (a SHA-256 scene id).

@@ -1,12 +1,12 @@
 # The render server's layers, one static library per folder, each above the ones it
 # names (tests/layering checks the includes against these):
-#   scene    -> proto           bathymetry, meshes (CGAL) and the Embree scene, budgets
+#   scene    -> proto           bathymetry (GDAL, PROJ), meshes (CGAL) and the Embree scene, budgets
 #   acoustic -> scene           sonar models over the Embree scene
 #   camera   -> scene           OSMesa rasterisation, water optics
 #   service  -> scene, acoustic, camera, http   the gRPC service, admission, metrics
 bathyray_folder_library(scene FOLDER scene DEPENDS proto
   PUBLIC_LIBS embree
-  LIBS CGAL::CGAL opencv_core opencv_imgcodecs yaml-cpp Threads::Threads)
+  LIBS CGAL::CGAL opencv_core opencv_imgcodecs yaml-cpp PkgConfig::GDAL PkgConfig::PROJ Threads::Threads)
 bathyray_folder_library(acoustic FOLDER acoustic DEPENDS scene proto)
 bathyray_folder_library(camera FOLDER camera DEPENDS scene proto
   PUBLIC_LIBS opencv_core

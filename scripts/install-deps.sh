@@ -12,6 +12,8 @@ PACKAGES=(
   libeigen3-dev                       # dynamics, frames
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc grpc-proto
   libcgal-dev libgmp-dev libmpfr-dev  # meshes, Delaunay triangulation, readers
+  libgdal-dev gdal-bin                # GeoTIFF/BAG/netCDF terrains, GeoTIFF products (gdalinfo in tests)
+  libproj-dev proj-bin                # geodesy: CRS to the local tangent frame (cct, cs2cs in tests)
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev                     # scenario/vehicle YAML
   nlohmann-json3-dev                  # JSON output

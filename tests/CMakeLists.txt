@@ -44,7 +44,7 @@ endfunction()
 
 bathyray_add_test_binary(proto_tests proto bathyray::proto)
 bathyray_add_test_binary(render_server_tests render_server bathyray::render_server
-  CGAL::CGAL opencv_core opencv_imgcodecs bathyray_grpc_std_stubs OpenSSL::SSL OpenSSL::Crypto)
+  CGAL::CGAL opencv_core opencv_imgcodecs PkgConfig::GDAL bathyray_grpc_std_stubs OpenSSL::SSL OpenSSL::Crypto)
 bathyray_add_test_binary(dynamics_client_tests dynamics_client bathyray::dynamics_client
   bathyray::render_server opencv_core opencv_imgcodecs opencv_imgproc OpenSSL::SSL OpenSSL::Crypto)
 

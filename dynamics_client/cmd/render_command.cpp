@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -154,6 +155,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   v1::SceneInfo info;
   const auto load_scene = [&] { CheckStatus("UploadScene", UploadSceneBundle(connection, bundle, &info)); };
   load_scene();
+  for (const std::string& warning : info.warnings()) std::cerr << "warning: " << warning << "\n";
   // With several servers, round_robin may send the frame to one that lacks the scene
   // (NOT_FOUND): load it there too and ask again; consecutive calls go to different
   // servers, so 2 x servers + 1 attempts reach one that holds it.

@@ -1,5 +1,6 @@
 #include "render_server/scene/elevation_grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -18,9 +19,8 @@ TriangleMesh MeshFromElevationGrid(const ElevationGrid& grid, const GridPlacemen
                                 std::to_string(grid.cell_size_m));
   }
 
-  // Vertex index of each cell, or kNoVertex for cells without data.
-  constexpr uint32_t kNoVertex = std::numeric_limits<uint32_t>::max();
-  std::vector<uint32_t> vertex_of_cell(static_cast<std::size_t>(cells), kNoVertex);
+  // Vertex index of each cell, or kNoGridVertex for cells without data.
+  std::vector<uint32_t> vertex_of_cell(static_cast<std::size_t>(cells), kNoGridVertex);
   TriangleMesh mesh;
   mesh.vertices_m.reserve(static_cast<std::size_t>(cells));
   for (int r = 0; r < grid.rows; ++r) {
@@ -36,21 +36,32 @@ TriangleMesh MeshFromElevationGrid(const ElevationGrid& grid, const GridPlacemen
     }
   }
 
-  mesh.triangles.reserve(2 * static_cast<std::size_t>(grid.rows - 1) * static_cast<std::size_t>(grid.cols - 1));
-  for (int r = 0; r + 1 < grid.rows; ++r) {
-    for (int c = 0; c + 1 < grid.cols; ++c) {
-      const std::size_t nw_cell = static_cast<std::size_t>(r) * grid.cols + c;
+  TriangulateGridCells(grid.rows, grid.cols, vertex_of_cell, /*mirrored=*/false, &mesh.triangles);
+  return mesh;
+}
+
+void TriangulateGridCells(int rows, int cols, const std::vector<uint32_t>& vertex_of_cell, bool mirrored,
+                          std::vector<std::array<uint32_t, 3>>* triangles) {
+  triangles->reserve(triangles->size() +
+                     2 * static_cast<std::size_t>(std::max(rows - 1, 0)) * static_cast<std::size_t>(std::max(cols - 1, 0)));
+  for (int r = 0; r + 1 < rows; ++r) {
+    for (int c = 0; c + 1 < cols; ++c) {
+      const std::size_t nw_cell = static_cast<std::size_t>(r) * cols + c;
       const uint32_t nw = vertex_of_cell[nw_cell];
       const uint32_t ne = vertex_of_cell[nw_cell + 1];
-      const uint32_t sw = vertex_of_cell[nw_cell + grid.cols];
-      const uint32_t se = vertex_of_cell[nw_cell + grid.cols + 1];
-      if (nw == kNoVertex || ne == kNoVertex || sw == kNoVertex || se == kNoVertex) continue;
+      const uint32_t sw = vertex_of_cell[nw_cell + cols];
+      const uint32_t se = vertex_of_cell[nw_cell + cols + 1];
+      if (nw == kNoGridVertex || ne == kNoGridVertex || sw == kNoGridVertex || se == kNoGridVertex) continue;
       // With x north and y east, (SW - NW) x (NE - NW) = (-h, 0, 0) x (0, h, 0) = (0, 0, -h^2): up.
-      mesh.triangles.push_back({nw, sw, ne});
-      mesh.triangles.push_back({ne, sw, se});
+      if (mirrored) {
+        triangles->push_back({nw, ne, sw});
+        triangles->push_back({ne, se, sw});
+      } else {
+        triangles->push_back({nw, sw, ne});
+        triangles->push_back({ne, sw, se});
+      }
     }
   }
-  return mesh;
 }
 
 }  // namespace bathyray

@@ -51,4 +51,15 @@ struct GridPlacement {
 // rows * cols, rows or cols < 1, more than kMaxGridCells cells, or cell_size_m not > 0).
 TriangleMesh MeshFromElevationGrid(const ElevationGrid& grid, const GridPlacement& placement);
 
+// The vertex index of a grid cell without data in a vertex_of_cell list.
+inline constexpr uint32_t kNoGridVertex = 0xFFFFFFFFu;
+
+// The triangles MeshFromElevationGrid makes for a rows x cols grid whose cell
+// r * cols + c has vertex vertex_of_cell[r * cols + c] (kNoGridVertex: none), appended to
+// *triangles. mirrored: the grid's rows and columns map onto north and east mirrored
+// (rows running north, or columns west), so each triangle is wound the other way round
+// to face up. Precondition: vertex_of_cell.size() == rows * cols.
+void TriangulateGridCells(int rows, int cols, const std::vector<uint32_t>& vertex_of_cell, bool mirrored,
+                          std::vector<std::array<uint32_t, 3>>* triangles);
+
 }  // namespace bathyray

@@ -26,7 +26,7 @@ uint64_t MeshBytes(const SceneMesh& m) {
 }  // namespace
 
 Scene::Scene(std::string scene_id, std::string name, std::vector<SceneMesh> meshes,
-             double parse_time_s)
+             double parse_time_s, const SceneGeoreference& georeference)
     : meshes_(std::move(meshes)) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<const TriangleMesh*> meshes_W;
@@ -57,6 +57,11 @@ Scene::Scene(std::string scene_id, std::string name, std::vector<SceneMesh> mesh
     ToProto(Eigen::Vector3d(bounds.max()), info_.mutable_bounds_max_ned_m());
   }
   info_.set_build_time_s(parse_time_s + bvh_time_s);
+  if (!georeference.crs_wkt.empty()) {
+    info_.set_crs_wkt(georeference.crs_wkt);
+    *info_.mutable_geo_origin() = georeference.geo_origin;
+  }
+  for (const std::string& warning : georeference.warnings) info_.add_warnings(warning);
 
   memory_bytes_ = sizeof(Scene) + sizeof(EmbreeScene) +
                   meshes_.capacity() * sizeof(SceneMesh) +

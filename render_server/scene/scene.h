@@ -27,11 +27,19 @@ struct SceneMesh {
   TriangleMesh mesh_W;  // vertices in NED, metres
 };
 
+// Where a georeferenced scene lies (SceneInfo.crs_wkt, .geo_origin), and what its
+// reader warned of (SceneInfo.warnings); empty for a scene in local metres.
+struct SceneGeoreference {
+  std::string crs_wkt;
+  v1::GeoPoint geo_origin;
+  std::vector<std::string> warnings;
+};
+
 class Scene {
  public:
   // Builds the BVH. Throws std::runtime_error if Embree fails.
   Scene(std::string scene_id, std::string name, std::vector<SceneMesh> meshes,
-        double parse_time_s);
+        double parse_time_s, const SceneGeoreference& georeference = {});
 
   const std::string& id() const { return info_.scene_id(); }
   const v1::SceneInfo& info() const { return info_; }

@@ -89,10 +89,15 @@ std::shared_ptr<const Scene> BuildScene(const v1::SceneDescription& scene) {
   seabed.object_id = 0;
   seabed.name = terrain.file().name();
   seabed.material = terrain.material().empty() ? "sand" : terrain.material();
-  seabed.mesh_W = LoadTerrainMesh(terrain.file().name(), terrain.file().content(),
-                                  terrain.file().sidecar_content(), placement);
+  LoadedTerrain loaded = LoadTerrain(terrain);
+  seabed.mesh_W = std::move(loaded.mesh_W);
   if (seabed.mesh_W.triangles.empty()) {
     throw SceneInputError(terrain.file().name() + ": terrain has no triangles");
+  }
+  SceneGeoreference georeference{std::move(loaded.crs_wkt), loaded.geo_origin, std::move(loaded.warnings)};
+  if (terrain.has_material_map() && !georeference.crs_wkt.empty()) {
+    throw SceneInputError("scene.terrain.material_map " + Quoted(terrain.material_map().file().name()) +
+                          " is not supported with a georeferenced terrain (" + terrain.file().name() + ")");
   }
   if (terrain.has_material_map()) {
     const v1::MaterialMap& map_spec = terrain.material_map();
@@ -128,7 +133,7 @@ std::shared_ptr<const Scene> BuildScene(const v1::SceneDescription& scene) {
   const double parse_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return std::make_shared<const Scene>(ComputeSceneId(scene), scene.name(), std::move(meshes),
-                                       parse_time_s);
+                                       parse_time_s, georeference);
 }
 
 }  // namespace bathyray

@@ -7,10 +7,13 @@
 #include <set>
 #include <string_view>
 
+#include "proto/scene_upload.h"
 #include "render_server/scene/esri_ascii_grid.h"
+#include "render_server/scene/gdal_raster.h"
 #include "render_server/scene/object_mesh.h"
 #include "render_server/scene/png_heightmap.h"
 #include "render_server/scene/scene.h"
+#include "render_server/scene/scene_error.h"
 #include "proto/text_scan.h"
 
 namespace bathyray {
@@ -29,6 +32,8 @@ struct ElementBytes {
   double camera_seabed_vertex = 24, camera_object_triangle = 3 * 24, camera_triangle_indices = 3 * 12;
   // Readers: the elevation grid (float) and the mesh builder's vertex index per cell.
   double grid_cell = 4 + 4;
+  // GDAL rasters, beyond grid_cell: each cell centre as 3 doubles on its way through PROJ.
+  double gdal_cell = 24;
   // Soundings: the list, its distinct copy, sort order, CGAL's points and triangulation.
   double sounding = 32 + 32 + 4 + 24 + 150;
   // Object meshes: CGAL's polygon soup (Point_3 of doubles; a std::vector per polygon
@@ -68,11 +73,25 @@ FilePart GridPart(const GridSize& size, double decoded_bytes_per_cell) {
   return part;
 }
 
-FilePart TerrainPart(const v1::SceneFile& file) {
+FilePart TerrainPart(const v1::Terrain& terrain) {
+  const v1::SceneFile& file = terrain.file();
   const std::string extension = LowercaseExtension(file.name());
   const std::string_view content = file.content();
   FilePart part;
-  if (extension == ".png") {
+  if (ReadsTerrainWithGdal(terrain)) {
+    // The window at its level, from the header; GDAL's block cache on top.
+    std::optional<RasterWindow> window;
+    try {
+      window = MeasureGdalRaster(content, terrain);
+    } catch (const SceneError&) {
+      // The reader says what is wrong, before it allocates.
+    }
+    if (window) {
+      part = GridPart(GridSize{window->rows, window->cols}, kSceneBytes.gdal_cell);
+      part.parse_bytes += static_cast<double>(kGdalCacheBytes);
+      part.shape = window->description;
+    }
+  } else if (extension == ".png") {
     if (const std::optional<GridSize> size = PeekPngHeightmapSize(content)) {
       // The decoder gets a copy of the critical chunks; 8- or 16-bit counts per pixel.
       const bool sixteen_bit = content.size() > 24 && static_cast<unsigned char>(content[24]) == 16;
@@ -163,7 +182,7 @@ SceneMemoryEstimate EstimateSceneMemory(const v1::SceneDescription& scene, int c
   };
 
   const v1::Terrain& terrain = scene.terrain();
-  FilePart seabed = TerrainPart(terrain.file());
+  FilePart seabed = TerrainPart(terrain);
   double split_copies = 0.0;
   if (terrain.has_material_map()) {
     const v1::SceneFile& map_file = terrain.material_map().file();

@@ -1,7 +1,7 @@
 // How much memory a scene will take, computed from its files' headers and counts before
 // anything is parsed or built, so that the scene store can admit it (or refuse it with a
 // precise message) first and allocate second. One table of bytes per element serves
-// every loader: grids (.asc, .png + sidecar), soundings (.xyz, .csv), object meshes
+// every loader: grids (.asc, .png + sidecar, GDAL rasters' windows), soundings (.xyz, .csv), object meshes
 // (.obj, .ply, .off) and material maps.
 //
 // What is counted, per element (see kSceneBytes in the .cpp for the numbers):

@@ -34,5 +34,11 @@ TEST(MessageNumberTest, TenSignificantDigits) {
   EXPECT_EQ(MessageNumber(12345678901.0), "1.23456789e+10");
 }
 
+TEST(MessageNumberTest, ListsAreBracketedAndCommaSeparated) {
+  EXPECT_EQ(MessageNumbers({}), "[]");
+  EXPECT_EQ(MessageNumbers({1.5}), "[1.5]");
+  EXPECT_EQ(MessageNumbers({0.0, -2.0, 1.0 / 3.0}), "[0, -2, 0.3333333333]");
+}
+
 }  // namespace
 }  // namespace bathyray
