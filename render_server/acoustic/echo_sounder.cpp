@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "proto/proto_conversions.h"
+#include "render_server/scene/geodesy.h"
 #include "render_server/acoustic/range_bins.h"
 #include "render_server/acoustic/render_stop.h"
 #include "render_server/acoustic/cone_rays.h"
@@ -101,6 +102,9 @@ void RenderEchoSounder(const Scene& scene, const RigidTransform& X_WB,
   const Eigen::Vector3d p_hit_W =
       X_WS.translation() + static_cast<double>(first.distance_m) * first_direction_W.cast<double>();
   SetNedArray(p_hit_W, result->mutable_hit_ned_m());
+  if (scene.georeferenced()) {
+    SetGeoPosition(LocalTangentFrame(scene.info().geo_origin()), p_hit_W, result->mutable_hit_geo());
+  }
   result->set_has_return(true);
   result->set_range_m(range_m);
   result->set_two_way_travel_time_s(2.0 * range_m / params.sound_speed_mps);

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <optional>
+
 #include "proto/proto_conversions.h"
+#include "render_server/scene/geodesy.h"
 #include "render_server/acoustic/range_bins.h"
 #include "render_server/acoustic/echo_energy.h"
 #include "render_server/acoustic/fast_trig.h"
@@ -86,6 +89,9 @@ void RenderMultibeam(const Scene& scene, const RigidTransform& X_WB, const Multi
   const SonarSignal signal = MakeSonarSignal(params.signal_spec, p_WS.z());
   SceneMaterials(scene, &s->materials);
   SplitMix64 rng(MixSeed(seed, 21));
+  // One PROJ pipeline per frame for the detections' geographic positions.
+  const std::optional<LocalTangentFrame> frame =
+      scene.georeferenced() ? std::optional<LocalTangentFrame>(scene.info().geo_origin()) : std::nullopt;
 
   // Rays 1..m-1 share the beam's pattern integral; ray 0 (the axis) only detects.
   const double weight_sr = params.along_track_sampler.integral_rad() *
@@ -157,6 +163,7 @@ void RenderMultibeam(const Scene& scene, const RigidTransform& X_WB, const Multi
     beam->set_range_m(range_m);
     beam->set_two_way_travel_time_s(2.0 * range_m / signal.sound_speed_mps);
     SetNedArray(point_W, beam->mutable_point_ned_m());
+    if (frame) SetGeoPosition(*frame, point_W, beam->mutable_point_geo());
     SetNedArray(X_BW * point_W, beam->mutable_point_body_m());
     beam->set_intensity_db(static_cast<float>(IntensityToDb(sum_intensity)));
     beam->set_valid(true);

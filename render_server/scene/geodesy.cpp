@@ -86,6 +86,14 @@ void LocalTangentFrame::GeodeticFromNed(std::span<Eigen::Vector3d> points) const
   transform_->Transform(PJ_INV, points, 1, 0);
 }
 
+void SetGeoPosition(const LocalTangentFrame& frame, const Eigen::Vector3d& p_W, v1::GeoPosition* out) {
+  Eigen::Vector3d p = p_W;
+  frame.GeodeticFromNed(std::span(&p, 1));
+  out->set_lat_deg(p.x());
+  out->set_lon_deg(p.y());
+  out->set_depth_m(-p.z());
+}
+
 CrsToWgs84::CrsToWgs84(const std::string& crs) : transform_(std::make_unique<ProjTransform>()) {
   PJ_CONTEXT* context = transform_->context;
   PJ* source = proj_create(context, crs.c_str());

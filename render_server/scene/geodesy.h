@@ -52,6 +52,10 @@ class LocalTangentFrame {
   std::unique_ptr<ProjTransform> transform_;
 };
 
+// p_W of a georeferenced scene on the Earth: lat, lon and depth = -height. Throws as
+// GeodeticFromNed.
+void SetGeoPosition(const LocalTangentFrame& frame, const Eigen::Vector3d& p_W, v1::GeoPosition* out);
+
 // A CRS's coordinates to WGS 84 (EPSG:4326), with PROJ's best transformation between
 // their datums.
 class CrsToWgs84 {

@@ -43,6 +43,8 @@ class Scene {
 
   const std::string& id() const { return info_.scene_id(); }
   const v1::SceneInfo& info() const { return info_; }
+  // True when the scene has a CRS and geographic origin (W is their local tangent frame).
+  bool georeferenced() const { return !info_.crs_wkt().empty(); }
   const EmbreeScene& bvh() const { return *bvh_; }
   const std::vector<SceneMesh>& meshes() const { return meshes_; }
   // Estimated bytes this scene holds: its meshes (vertices, indices, names), Embree's

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <span>
 
 #include "proto/proto_conversions.h"
+#include "render_server/scene/geodesy.h"
 #include "render_server/scene/scene_builder.h"
+#include "tests/render_server/scene/synthetic_raster.h"
 #include "tests/render_server/test_scenes.h"
 
 namespace bathyray {
@@ -177,6 +180,36 @@ TEST(EchoSounderParamsTest, DefaultsApply) {
   EXPECT_EQ(p.sound_speed_mps, kDefaultSoundSpeedMps);
   EXPECT_EQ(p.bin_count(), 34u);  // ceil(10 / 0.3)
   EXPECT_TRUE(p.X_BS.translation().isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+}
+
+// The same sloping plane in UTM zone 31N as the multibeam test: hit_geo's depth is the
+// raster's value at that lat/lon (GDAL, bilinear) within 2 cm; no hit_geo in local metres.
+TEST(EchoSounderGeoTest, HitGeoDepthIsTheRastersValueAtThatLatLon) {
+  scene_test::RasterSpec spec;
+  spec.rows = 100;
+  spec.cols = 100;
+  spec.crs = "EPSG:32631";
+  spec.geotransform = {690000.0, 5.0, 0.0, 4797000.0, 0.0, -5.0};
+  spec.value = [](int r, int c) { return static_cast<float>(-40.0 + 0.1 * c + 0.05 * r); };
+  v1::SceneDescription description;
+  description.mutable_terrain()->mutable_file()->set_name("plane.tif");
+  description.mutable_terrain()->mutable_file()->set_content(scene_test::WriteRaster(spec));
+  const auto scene = BuildScene(description);
+  const CrsToWgs84 utm(spec.crs);
+  for (const Eigen::Vector3d& p_WB : {Eigen::Vector3d(0, 0, 5), Eigen::Vector3d(120, -80, 10),
+                                      Eigen::Vector3d(-150, 170, 2)}) {
+    const v1::EchoSounderResult r =
+        Ping(*scene, MakeTransform(p_WB, Eigen::Quaterniond::Identity()), DownLooking(0.5 * kDeg));
+    ASSERT_TRUE(r.has_return());
+    ASSERT_TRUE(r.has_hit_geo());
+    Eigen::Vector3d p(r.hit_geo().lat_deg(), r.hit_geo().lon_deg(), 0.0);
+    utm.Invert(std::span(&p, 1));
+    EXPECT_NEAR(r.hit_geo().depth_m(),
+                -scene_test::GdalValueAt(description.terrain().file().content(), p.x(), p.y()), 0.02);
+  }
+  const auto local = BuildScene(testing::FlatScene(kDepthM));
+  EXPECT_FALSE(Ping(*local, MakeTransform(kVehicleNed, Eigen::Quaterniond::Identity()), DownLooking(0.5 * kDeg))
+                   .has_hit_geo());
 }
 
 }  // namespace

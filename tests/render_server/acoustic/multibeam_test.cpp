@@ -6,9 +6,12 @@
 
 #include <cmath>
 #include <optional>
+#include <span>
 
 #include "proto/proto_conversions.h"
+#include "render_server/scene/geodesy.h"
 #include "render_server/scene/scene_builder.h"
+#include "tests/render_server/scene/synthetic_raster.h"
 #include "tests/render_server/test_scenes.h"
 
 namespace bathyray {
@@ -177,6 +180,46 @@ TEST(MultibeamTest, SameSeedSameBytes) {
             Ping(*scene, params, {200, 200, 5}, 7).SerializeAsString());
   EXPECT_NE(Ping(*scene, params, {200, 200, 5}, 7).SerializeAsString(),
             Ping(*scene, params, {200, 200, 5}, 8).SerializeAsString());
+}
+
+// A sloping plane in UTM zone 31N (EPSG:32631), 40 m deep at the centre: every valid
+// beam's point_geo depth equals the raster's elevation at that lat/lon as GDAL reads it
+// (bilinear between cell centres, exact for a plane) within 5 cm, the detection's own
+// range error (0.2 % of 30 to 60 m of slant range). Scenes in local metres get no
+// point_geo.
+TEST(MultibeamTest, PointGeoDepthIsTheRastersValueAtThatLatLon) {
+  scene_test::RasterSpec spec;
+  spec.rows = 160;
+  spec.cols = 160;
+  spec.crs = "EPSG:32631";
+  spec.geotransform = {690000.0, 5.0, 0.0, 4797000.0, 0.0, -5.0};
+  // Elevation -40 m at the centre, rising 2 % east and falling 1 % north.
+  spec.value = [](int r, int c) { return static_cast<float>(-40.0 + 0.02 * (c - 79.5) * 5.0 + 0.01 * (r - 79.5) * 5.0); };
+  v1::SceneDescription description;
+  description.set_name("utm plane");
+  description.mutable_terrain()->mutable_file()->set_name("plane.tif");
+  description.mutable_terrain()->mutable_file()->set_content(scene_test::WriteRaster(spec));
+  const auto scene = BuildScene(description);
+  ASSERT_TRUE(scene->georeferenced());
+  const v1::MultibeamResult r = Ping(*scene, DownLooking(64, 90.0 * kDeg), Eigen::Vector3d(0.0, 0.0, 5.0));
+  const CrsToWgs84 utm(spec.crs);
+  int checked = 0;
+  for (const v1::MultibeamBeam& beam : r.beams()) {
+    if (!beam.valid()) continue;
+    ASSERT_TRUE(beam.has_point_geo());
+    Eigen::Vector3d p(beam.point_geo().lat_deg(), beam.point_geo().lon_deg(), 0.0);
+    utm.Invert(std::span(&p, 1));
+    const double elevation_m = scene_test::GdalValueAt(description.terrain().file().content(), p.x(), p.y());
+    EXPECT_NEAR(beam.point_geo().depth_m(), -elevation_m, 0.05) << "beam " << beam.angle_rad();
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+
+  const auto local = BuildScene(testing::FlatScene(30.0));
+  const v1::MultibeamResult local_result = Ping(*local, DownLooking(8, 60.0 * kDeg), Eigen::Vector3d(200, 200, 5));
+  for (const v1::MultibeamBeam& beam : local_result.beams()) {
+    EXPECT_FALSE(beam.has_point_geo());
+  }
 }
 
 }  // namespace

@@ -1,10 +1,5 @@
 #include "render_server/scene/gdal_raster.h"
 
-#include <cpl_conv.h>
-#include <cpl_vsi.h>
-#include <gdal_priv.h>
-#include <ogr_spatialref.h>
-
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -22,6 +17,7 @@
 #include "render_server/scene/scene_store.h"
 #include "render_server/scene/terrain_loader.h"
 #include "tests/render_server/scene/mesh_checks.h"
+#include "tests/render_server/scene/synthetic_raster.h"
 
 namespace bathyray {
 namespace {
@@ -30,62 +26,9 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-constexpr float kNoData = -9999.0f;
-
-// A synthetic raster, written with GDAL's own API to the bytes of a file.
-struct RasterSpec {
-  std::string driver = "GTiff";
-  int rows = 0, cols = 0;
-  std::array<double, 6> geotransform{};
-  std::string crs;  // "" = none
-  std::function<float(int row, int col)> value;
-  std::vector<int> overview_factors;
-  std::vector<std::string> options;
-};
-
-std::string WriteRaster(const RasterSpec& spec) {
-  GDALAllRegister();
-  static int next = 0;
-  const std::string path = "/vsimem/gdal_raster_test_" + std::to_string(next++) + ".tif";
-  GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(spec.driver.c_str());
-  EXPECT_NE(driver, nullptr);
-  std::vector<const char*> options;
-  for (const std::string& option : spec.options) options.push_back(option.c_str());
-  options.push_back(nullptr);
-  GDALDataset* dataset =
-      driver->Create(path.c_str(), spec.cols, spec.rows, 1, GDT_Float32, const_cast<char**>(options.data()));
-  EXPECT_NE(dataset, nullptr);
-  std::array<double, 6> gt = spec.geotransform;
-  dataset->SetGeoTransform(gt.data());
-  if (!spec.crs.empty()) {
-    OGRSpatialReference srs;
-    EXPECT_EQ(srs.SetFromUserInput(spec.crs.c_str()), OGRERR_NONE);
-    dataset->SetSpatialRef(&srs);
-  }
-  GDALRasterBand* band = dataset->GetRasterBand(1);
-  band->SetNoDataValue(kNoData);
-  if (spec.value) {
-    std::vector<float> values(static_cast<size_t>(spec.rows) * spec.cols);
-    for (int r = 0; r < spec.rows; ++r) {
-      for (int c = 0; c < spec.cols; ++c) values[static_cast<size_t>(r) * spec.cols + c] = spec.value(r, c);
-    }
-    EXPECT_EQ(band->RasterIO(GF_Write, 0, 0, spec.cols, spec.rows, values.data(), spec.cols, spec.rows, GDT_Float32,
-                             0, 0, nullptr),
-              CE_None);
-  }
-  if (!spec.overview_factors.empty()) {
-    std::vector<int> factors = spec.overview_factors;
-    EXPECT_EQ(dataset->BuildOverviews("NEAREST", static_cast<int>(factors.size()), factors.data(), 0, nullptr,
-                                      nullptr, nullptr),
-              CE_None);
-  }
-  GDALClose(dataset);
-  vsi_l_offset length = 0;
-  GByte* bytes = VSIGetMemFileBuffer(path.c_str(), &length, /*bUnlinkAndSeize=*/TRUE);
-  std::string content(reinterpret_cast<const char*>(bytes), static_cast<size_t>(length));
-  CPLFree(bytes);
-  return content;
-}
+using scene_test::kNoData;
+using scene_test::RasterSpec;
+using scene_test::WriteRaster;
 
 v1::Terrain TerrainOf(const std::string& name, const std::string& content) {
   v1::Terrain terrain;
