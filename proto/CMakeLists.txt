@@ -34,12 +34,13 @@ set_target_properties(bathyray_schema PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAK
 
 # bathyray::proto, the common layer every other target shares: frames and units
 # (frames.h, vehicle_state.h, proto_conversions.h), checks (checks.h), text scanning,
-# message files, content hashes and scene upload bundles, the security files, the
+# message files, content hashes and scene upload bundles, geodesy (PROJ: a scene's
+# local tangent frame, which the client needs for geographic poses), the security files, the
 # sibling tools and the tools' main. It includes nothing of render_server/ or
 # dynamics_client/.
 bathyray_folder_library(proto
   PUBLIC_LIBS bathyray_schema Eigen3::Eigen
-  LIBS OpenSSL::Crypto yaml-cpp CLI11::CLI11)
+  LIBS OpenSSL::Crypto yaml-cpp CLI11::CLI11 PkgConfig::PROJ)
 target_include_directories(bathyray_proto PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 set_source_files_properties(sibling_tool.cpp PROPERTIES COMPILE_DEFINITIONS
   BATHYRAY_TOOLS_DIR="${CMAKE_BINARY_DIR}/dynamics_client")

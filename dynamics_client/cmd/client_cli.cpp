@@ -192,8 +192,12 @@ int DynamicsClientMain(int argc, char** argv) {
   render->add_option("--sensor", render_options.sensor, "sensor kind: echo, sss (side-scan), mbes (multibeam), camera")
       ->capture_default_str();
   render->add_flag("--truth", render_options.truth, "side-scan: add per-sample ground truth");
-  render->add_option("--pose", render_options.pose, "vehicle pose N,E,D,ROLL,PITCH,YAW (m, deg)")
-      ->required()->allow_extra_args(false);
+  CLI::Option* pose_option =
+      render->add_option("--pose", render_options.pose, "vehicle pose N,E,D,ROLL,PITCH,YAW (m, deg)")
+          ->allow_extra_args(false);
+  render->add_option("--pose-geo", render_options.pose_geo,
+                     "georeferenced scenes: vehicle pose LAT,LON,DEPTH,ROLL,PITCH,YAW (deg, m, deg) instead of --pose")
+      ->allow_extra_args(false)->excludes(pose_option);
   render->add_option("--spec", render_options.spec_path, "sensor spec file (YAML/JSON)")
       ->check(CLI::ExistingFile);
   render->add_option("--seed", render_options.seed, "frame seed")->capture_default_str();

@@ -16,7 +16,9 @@
 #include "dynamics_client/output/camera_log.h"
 #include "dynamics_client/sensors/default_specs.h"
 #include "dynamics_client/transport/scene_calls.h"
+#include "proto/geodesy.h"
 #include "proto/message_file.h"
+#include "proto/number_text.h"
 #include "proto/proto_conversions.h"
 #include "proto/scene_upload.h"
 #include "proto/units.h"
@@ -48,7 +50,9 @@ void CheckStatus(const std::string& rpc, const grpc::Status& status) {
 
 }  // namespace
 
-v1::Pose ParsePoseArgument(const std::string& text) {
+namespace {
+
+std::vector<double> ParseSixNumbers(const std::string& text, const char* option, const char* names) {
   std::vector<double> values;
   std::stringstream ss(text);
   std::string item;
@@ -56,16 +60,48 @@ v1::Pose ParsePoseArgument(const std::string& text) {
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
     if (item.empty() || end == item.c_str() || *end != '\0' || !std::isfinite(v)) {
-      throw std::invalid_argument("--pose: '" + item + "' is not a finite number in '" + text + "'");
+      throw std::invalid_argument(std::string(option) + ": '" + item + "' is not a finite number in '" + text + "'");
     }
     values.push_back(v);
   }
   if (values.size() != 6) {
-    throw std::invalid_argument("--pose needs 6 values N,E,D,ROLL,PITCH,YAW (m, deg), got " +
+    throw std::invalid_argument(std::string(option) + " needs 6 values " + names + ", got " +
                                 std::to_string(values.size()) + " in '" + text + "'");
   }
+  return values;
+}
+
+}  // namespace
+
+v1::Pose ParsePoseArgument(const std::string& text) {
+  const std::vector<double> values = ParseSixNumbers(text, "--pose", "N,E,D,ROLL,PITCH,YAW (m, deg)");
   return MakePoseProto({values[0], values[1], values[2]},
                        {values[3] * kDegToRad, values[4] * kDegToRad, values[5] * kDegToRad});
+}
+
+v1::Pose ParseGeoPoseArgument(const std::string& text, const v1::SceneInfo& info) {
+  const std::vector<double> v = ParseSixNumbers(text, "--pose-geo", "LAT,LON,DEPTH,ROLL,PITCH,YAW (deg, m, deg)");
+  if (info.crs_wkt().empty() || !info.has_geo_origin()) {
+    throw std::invalid_argument("--pose-geo '" + text + "': the scene '" + info.name() +
+                                "' is not georeferenced (its terrain has no CRS); give --pose N,E,D,...");
+  }
+  if (!(std::abs(v[0]) <= 90.0 && std::abs(v[1]) <= 180.0)) {
+    throw std::invalid_argument("--pose-geo '" + text + "': latitude " + MessageNumber(v[0]) + " or longitude " +
+                                MessageNumber(v[1]) + " outside [-90, 90] x [-180, 180]");
+  }
+  const LocalTangentFrame frame(info.geo_origin());
+  v1::Pose pose = PoseFromGeo(frame, v[0], v[1], v[2], Eigen::Vector3d(v[3], v[4], v[5]) * kDegToRad);
+  const v1::Vector3& p = pose.position_m();
+  const v1::Vector3& lo = info.bounds_min_ned_m();
+  const v1::Vector3& hi = info.bounds_max_ned_m();
+  if (!(p.x() >= lo.x() && p.x() <= hi.x() && p.y() >= lo.y() && p.y() <= hi.y())) {
+    throw std::invalid_argument("--pose-geo '" + text + "': lat/lon lies outside the terrain (at north " +
+                                MessageNumber(p.x()) + " m, east " + MessageNumber(p.y()) +
+                                " m of its origin; the terrain spans north " + MessageNumber(lo.x()) + " to " +
+                                MessageNumber(hi.x()) + " m, east " + MessageNumber(lo.y()) + " to " +
+                                MessageNumber(hi.y()) + " m)");
+  }
+  return pose;
 }
 
 namespace {
@@ -144,7 +180,12 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
       throw std::invalid_argument("--mask " + options.mask_path + ": the mask is written as .png");
     }
   }
-  const v1::Pose pose = ParsePoseArgument(options.pose);
+  if (options.pose.empty() == options.pose_geo.empty()) {
+    throw std::invalid_argument("render needs exactly one of --pose N,E,D,ROLL,PITCH,YAW and --pose-geo "
+                                "LAT,LON,DEPTH,ROLL,PITCH,YAW");
+  }
+  v1::Pose pose;
+  if (!options.pose.empty()) pose = ParsePoseArgument(options.pose);
 
   // The scene goes as a bundle of 1 MiB chunks (UploadScene), as runs send it: a server
   // takes only small messages whole.
@@ -156,6 +197,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   const auto load_scene = [&] { CheckStatus("UploadScene", UploadSceneBundle(connection, bundle, &info)); };
   load_scene();
   for (const std::string& warning : info.warnings()) std::cerr << "warning: " << warning << "\n";
+  if (!options.pose_geo.empty()) pose = ParseGeoPoseArgument(options.pose_geo, info);
   // With several servers, round_robin may send the frame to one that lacks the scene
   // (NOT_FOUND): load it there too and ask again; consecutive calls go to different
   // servers, so 2 x servers + 1 attempts reach one that holds it.

@@ -16,6 +16,9 @@ struct RenderCommandOptions {
   // echo, sss (side-scan), mbes (multibeam) or camera.
   std::string sensor = "echo";
   std::string pose;  // "N,E,D,ROLL,PITCH,YAW": metres and degrees
+  // Instead of pose, for a georeferenced scene: "LAT,LON,DEPTH,ROLL,PITCH,YAW" (WGS 84
+  // degrees, metres below the ellipsoid, degrees from the local north-east-down).
+  std::string pose_geo;
   std::string spec_path;
   std::string out_path;
   uint64_t seed = 0;
@@ -28,6 +31,12 @@ struct RenderCommandOptions {
 
 // Parses "N,E,D,ROLL,PITCH,YAW" (degrees) into X_WB; throws std::invalid_argument.
 v1::Pose ParsePoseArgument(const std::string& text);
+
+// X_WB of "LAT,LON,DEPTH,ROLL,PITCH,YAW" in the scene info's local tangent frame
+// (proto/geodesy.h). Throws std::invalid_argument naming --pose-geo and the value when
+// the text is malformed, the scene is not georeferenced, or the point lies outside the
+// scene's horizontal bounds.
+v1::Pose ParseGeoPoseArgument(const std::string& text, const v1::SceneInfo& info);
 
 // Throws std::invalid_argument for bad input, std::runtime_error for failures.
 void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& connection);

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "proto/proto_conversions.h"
-#include "render_server/scene/geodesy.h"
+#include "proto/geodesy.h"
 #include "render_server/acoustic/range_bins.h"
 #include "render_server/acoustic/render_stop.h"
 #include "render_server/acoustic/cone_rays.h"

@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "proto/proto_conversions.h"
-#include "render_server/scene/geodesy.h"
+#include "proto/geodesy.h"
 #include "render_server/acoustic/range_bins.h"
 #include "render_server/acoustic/echo_energy.h"
 #include "render_server/acoustic/fast_trig.h"

@@ -8,7 +8,7 @@
 #include "proto/scene_upload.h"
 #include "render_server/scene/esri_ascii_grid.h"
 #include "render_server/scene/gdal_raster.h"
-#include "render_server/scene/geodesy.h"
+#include "proto/geodesy.h"
 #include "render_server/scene/png_heightmap.h"
 #include "render_server/scene/scene_error.h"
 #include "proto/text_scan.h"

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # The thin client a vehicle runs links no renderer: `ldd dynamics_client` must show no
-# Embree, OSMesa/LLVM, OpenCV, GDAL, CGAL (nor its GMP/MPFR), TBB, Coin or Assimp. The
+# Embree, OSMesa/LLVM, OpenCV, GDAL, CGAL (nor its MPFR), TBB, Coin or Assimp. The
 # render service module it loads without --server must hold them instead (so this test
 # fails if the check itself stops seeing libraries).
 set -euo pipefail
 client=$1
 module=$2
-forbidden='embree|OSMesa|LLVM|opencv|gdal|CGAL|gmp|mpfr|tbb|Coin|assimp'
+# GMP is allowed since the client links PROJ (geographic poses, proto/geodesy.h), whose
+# libcurl/GnuTLS bring it; CGAL is still caught by MPFR, which nothing else brings.
+forbidden='embree|OSMesa|LLVM|opencv|gdal|CGAL|mpfr|tbb|Coin|assimp'
 libs=$(ldd "$client")
 echo "ldd $client: $(echo "$libs" | wc -l) libraries"
 if bad=$(echo "$libs" | grep -Ei "$forbidden"); then

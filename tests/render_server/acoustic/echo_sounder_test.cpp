@@ -6,7 +6,7 @@
 #include <span>
 
 #include "proto/proto_conversions.h"
-#include "render_server/scene/geodesy.h"
+#include "proto/geodesy.h"
 #include "render_server/scene/scene_builder.h"
 #include "tests/render_server/scene/synthetic_raster.h"
 #include "tests/render_server/test_scenes.h"

@@ -11,7 +11,7 @@
 
 #include "proto/number_text.h"
 #include "render_server/scene/embree_scene.h"
-#include "render_server/scene/geodesy.h"
+#include "proto/geodesy.h"
 #include "render_server/scene/scene_error.h"
 #include "render_server/scene/scene_memory_estimate.h"
 #include "render_server/scene/scene_store.h"

@@ -1,8 +1,11 @@
-#include "render_server/scene/geodesy.h"
+#include "proto/geodesy.h"
 
 #include <array>
+#include <cmath>
+#include <numbers>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -92,6 +95,33 @@ TEST(GeodesyTest, CrsToWgs84MatchesCs2cs) {
   geographic.Apply(g);
   EXPECT_NEAR(g[0].x(), 43.3, 1e-12);
   EXPECT_NEAR(g[0].y(), 5.35, 1e-12);
+}
+
+// A pose 0.45 deg due north of the origin, level in its own north-east-down: its body z
+// (down) leans from W's z by exactly the change of geodetic latitude (the ellipsoid's
+// normals at one longitude), towards the origin; at the origin the pose is W's.
+TEST(GeodesyTest, PoseFromGeoIsLevelInTheLocalNorthEastDown) {
+  const LocalTangentFrame frame(Marseille());
+  const v1::Pose at_origin = PoseFromGeo(frame, 43.3, 5.35, 12.0, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(at_origin.position_m().z(), 12.0, 1e-9);
+  EXPECT_NEAR(at_origin.orientation().w(), 1.0, 1e-12);
+
+  const v1::Pose north = PoseFromGeo(frame, 43.75, 5.35, 120.0, Eigen::Vector3d::Zero());
+  // cct: (5.35, 43.75, -120) -> n 49994.880909, u -316.333033.
+  EXPECT_NEAR(north.position_m().x(), 49994.880909, 1e-6);
+  EXPECT_NEAR(north.position_m().z(), 316.333033, 1e-6);
+  const Eigen::Quaterniond q_WB(north.orientation().w(), north.orientation().x(), north.orientation().y(),
+                                north.orientation().z());
+  const Eigen::Vector3d down_W = q_WB * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR(std::acos(down_W.z()) * 180.0 / std::numbers::pi, 0.45, 1e-7);
+  EXPECT_LT(down_W.x(), 0.0);
+  EXPECT_NEAR(down_W.y(), 0.0, 1e-9);
+  // Yaw 90 deg: body x points local east, which is W's east (same longitude).
+  const v1::Pose east = PoseFromGeo(frame, 43.75, 5.35, 0.0, Eigen::Vector3d(0, 0, std::numbers::pi / 2));
+  const Eigen::Vector3d forward_W = Eigen::Quaterniond(east.orientation().w(), east.orientation().x(),
+                                                       east.orientation().y(), east.orientation().z()) *
+                                    Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(forward_W.y(), 1.0, 1e-9);
 }
 
 TEST(GeodesyTest, RefusesUnknownCrsAndOriginsOffTheGlobe) {

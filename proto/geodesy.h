@@ -12,6 +12,8 @@
 // heights, which is exact relative to the origin up to the geoid's slope over the scene.
 // docs/geodesy.md gives the measured figures.
 //
+// In the common layer because the client needs the frame too (--pose-geo; PROJ is not a
+// renderer, tests/layering/thin_client_ldd.sh).
 // Thread safety: an object is not safe to use from two threads at once (PROJ's objects
 // are not); each holds its own PROJ context.
 #pragma once
@@ -55,6 +57,12 @@ class LocalTangentFrame {
 // p_W of a georeferenced scene on the Earth: lat, lon and depth = -height. Throws as
 // GeodeticFromNed.
 void SetGeoPosition(const LocalTangentFrame& frame, const Eigen::Vector3d& p_W, v1::GeoPosition* out);
+
+// X_WB of a body at (lat_deg, lon_deg, depth_m) whose roll, pitch and yaw (rad) are
+// measured from the local north-east-down frame at that point (which W's axes differ
+// from away from the origin: by 0.45 deg at 50 km). Throws as NedFromGeodetic.
+v1::Pose PoseFromGeo(const LocalTangentFrame& frame, double lat_deg, double lon_deg, double depth_m,
+                     const Eigen::Vector3d& roll_pitch_yaw_rad);
 
 // A CRS's coordinates to WGS 84 (EPSG:4326), with PROJ's best transformation between
 // their datums.

@@ -1,11 +1,14 @@
-#include "render_server/scene/geodesy.h"
+#include "proto/geodesy.h"
 
 #include <proj.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
+#include "proto/frames.h"
 #include "proto/number_text.h"
+#include "proto/proto_conversions.h"
 
 namespace bathyray {
 
@@ -92,6 +95,28 @@ void SetGeoPosition(const LocalTangentFrame& frame, const Eigen::Vector3d& p_W, 
   out->set_lat_deg(p.x());
   out->set_lon_deg(p.y());
   out->set_depth_m(-p.z());
+}
+
+v1::Pose PoseFromGeo(const LocalTangentFrame& frame, double lat_deg, double lon_deg, double depth_m,
+                     const Eigen::Vector3d& roll_pitch_yaw_rad) {
+  // The point, and points 1e-5 deg north and 1 m deeper: the local north and down axes.
+  constexpr double kStepDeg = 1e-5;
+  std::array<Eigen::Vector3d, 3> p{Eigen::Vector3d(lat_deg, lon_deg, -depth_m),
+                                   Eigen::Vector3d(lat_deg + kStepDeg, lon_deg, -depth_m),
+                                   Eigen::Vector3d(lat_deg, lon_deg, -depth_m - 1.0)};
+  frame.NedFromGeodetic(p);
+  const Eigen::Vector3d down_W = (p[2] - p[0]).normalized();
+  const Eigen::Vector3d north_W = ((p[1] - p[0]) - (p[1] - p[0]).dot(down_W) * down_W).normalized();
+  Eigen::Matrix3d R_WL;
+  R_WL.col(0) = north_W;
+  R_WL.col(1) = down_W.cross(north_W);
+  R_WL.col(2) = down_W;
+  const Eigen::Quaterniond q_LB = QuaternionFromRollPitchYaw(
+      {roll_pitch_yaw_rad.x(), roll_pitch_yaw_rad.y(), roll_pitch_yaw_rad.z()});
+  v1::Pose pose;
+  ToProto(p[0], pose.mutable_position_m());
+  ToProto((Eigen::Quaterniond(R_WL) * q_LB).normalized(), pose.mutable_orientation());
+  return pose;
 }
 
 CrsToWgs84::CrsToWgs84(const std::string& crs) : transform_(std::make_unique<ProjTransform>()) {
