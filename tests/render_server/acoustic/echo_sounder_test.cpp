@@ -185,15 +185,8 @@ TEST(EchoSounderParamsTest, DefaultsApply) {
 // The same sloping plane in UTM zone 31N as the multibeam test: hit_geo's depth is the
 // raster's value at that lat/lon (GDAL, bilinear) within 2 cm; no hit_geo in local metres.
 TEST(EchoSounderGeoTest, HitGeoDepthIsTheRastersValueAtThatLatLon) {
-  scene_test::RasterSpec spec;
-  spec.rows = 100;
-  spec.cols = 100;
-  spec.crs = "EPSG:32631";
-  spec.geotransform = {690000.0, 5.0, 0.0, 4797000.0, 0.0, -5.0};
-  spec.value = [](int r, int c) { return static_cast<float>(-40.0 + 0.1 * c + 0.05 * r); };
-  v1::SceneDescription description;
-  description.mutable_terrain()->mutable_file()->set_name("plane.tif");
-  description.mutable_terrain()->mutable_file()->set_content(scene_test::WriteRaster(spec));
+  const scene_test::RasterSpec spec = scene_test::UtmPlane(100, -40.0, 0.02, 0.01);
+  const v1::SceneDescription description = scene_test::SceneOfRaster("plane.tif", spec);
   const auto scene = BuildScene(description);
   const CrsToWgs84 utm(spec.crs);
   for (const Eigen::Vector3d& p_WB : {Eigen::Vector3d(0, 0, 5), Eigen::Vector3d(120, -80, 10),

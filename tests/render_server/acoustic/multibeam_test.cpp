@@ -188,17 +188,9 @@ TEST(MultibeamTest, SameSeedSameBytes) {
 // range error (0.2 % of 30 to 60 m of slant range). Scenes in local metres get no
 // point_geo.
 TEST(MultibeamTest, PointGeoDepthIsTheRastersValueAtThatLatLon) {
-  scene_test::RasterSpec spec;
-  spec.rows = 160;
-  spec.cols = 160;
-  spec.crs = "EPSG:32631";
-  spec.geotransform = {690000.0, 5.0, 0.0, 4797000.0, 0.0, -5.0};
-  // Elevation -40 m at the centre, rising 2 % east and falling 1 % north.
-  spec.value = [](int r, int c) { return static_cast<float>(-40.0 + 0.02 * (c - 79.5) * 5.0 + 0.01 * (r - 79.5) * 5.0); };
-  v1::SceneDescription description;
-  description.set_name("utm plane");
-  description.mutable_terrain()->mutable_file()->set_name("plane.tif");
-  description.mutable_terrain()->mutable_file()->set_content(scene_test::WriteRaster(spec));
+  // Elevation -40 m at the centre, rising 2 % east and 1 % south.
+  const scene_test::RasterSpec spec = scene_test::UtmPlane(160, -40.0, 0.02, 0.01);
+  const v1::SceneDescription description = scene_test::SceneOfRaster("plane.tif", spec);
   const auto scene = BuildScene(description);
   ASSERT_TRUE(scene->georeferenced());
   const v1::MultibeamResult r = Ping(*scene, DownLooking(64, 90.0 * kDeg), Eigen::Vector3d(0.0, 0.0, 5.0));

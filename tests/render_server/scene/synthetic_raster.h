@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include "bathyray/v1/scene.pb.h"
+
 namespace bathyray::scene_test {
 
 inline constexpr float kNoData = -9999.0f;
@@ -72,6 +74,31 @@ inline std::string WriteRaster(const RasterSpec& spec) {
   std::string content(reinterpret_cast<const char*>(bytes), static_cast<size_t>(length));
   CPLFree(bytes);
   return content;
+}
+
+// A sloping plane in UTM zone 31N (EPSG:32631): cells x cells of 5 m from the corner
+// (690000 E, 4797000 N), elevation_m at the centre, rising rise_east per metre east and
+// rise_south per metre south.
+inline RasterSpec UtmPlane(int cells, double elevation_m, double rise_east, double rise_south) {
+  RasterSpec spec;
+  spec.rows = cells;
+  spec.cols = cells;
+  spec.crs = "EPSG:32631";
+  spec.geotransform = {690000.0, 5.0, 0.0, 4797000.0, 0.0, -5.0};
+  const double centre = 0.5 * (cells - 1);
+  spec.value = [=](int r, int c) {
+    return static_cast<float>(elevation_m + 5.0 * (rise_east * (c - centre) + rise_south * (r - centre)));
+  };
+  return spec;
+}
+
+// A scene whose terrain is the raster, as file_name.
+inline v1::SceneDescription SceneOfRaster(const std::string& file_name, const RasterSpec& spec) {
+  v1::SceneDescription scene;
+  scene.set_name(file_name);
+  scene.mutable_terrain()->mutable_file()->set_name(file_name);
+  scene.mutable_terrain()->mutable_file()->set_content(WriteRaster(spec));
+  return scene;
 }
 
 // Band 1 of a raster's bytes at the CRS coordinates (x, y), as GDAL reads its cells,
