@@ -100,6 +100,10 @@ add_subdirectory(proto)
 add_subdirectory(render_server)
 add_subdirectory(dynamics_client)
 
+# The instrument presets (dynamics_client/sensors/sensor_presets.h finds them at
+# PREFIX/share/bathyray/presets beside PREFIX/bin).
+install(DIRECTORY presets/ DESTINATION share/bathyray/presets FILES_MATCHING PATTERN "*.yaml")
+
 if(BATHYRAY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

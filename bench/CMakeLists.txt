@@ -6,6 +6,10 @@ target_link_libraries(echo_sounder_bench PRIVATE bathyray::render_server benchma
 add_executable(sonar_bench sonar_bench.cpp)
 target_link_libraries(sonar_bench PRIVATE bathyray::render_server benchmark::benchmark)
 
+add_executable(imaging_sonar_bench imaging_sonar_bench.cpp)
+target_link_libraries(imaging_sonar_bench PRIVATE bathyray::render_server benchmark::benchmark
+  bathyray::warnings)
+
 add_executable(internal_sensors_bench internal_sensors_bench.cpp)
 target_link_libraries(internal_sensors_bench PRIVATE bathyray::dynamics_client benchmark::benchmark)
 

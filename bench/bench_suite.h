@@ -24,6 +24,7 @@
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -104,6 +105,17 @@ inline std::unique_ptr<Scene> MakeTerrainScene(TriangleMesh mesh_W, std::string 
   std::vector<SceneMesh> meshes;
   meshes.push_back(std::move(seabed));
   return std::make_unique<Scene>(std::move(id), "bench", std::move(meshes), 0.0);
+}
+
+// The cells of the single-binary benchmarks' terrain: $BATHYRAY_BENCH_CELLS (at least
+// 16), default 2001 (8 M triangles); and that terrain, built once.
+inline int EnvBenchCells() {
+  const char* env = std::getenv("BATHYRAY_BENCH_CELLS");
+  return env ? std::max(16, std::atoi(env)) : 2001;
+}
+inline const Scene& EnvBenchScene() {
+  static const std::unique_ptr<Scene> scene = MakeTerrainScene(MakeTerrainMesh(EnvBenchCells()));
+  return *scene;
 }
 
 // X_WB of the sonar's vehicle over the centre of an n-cell terrain.

@@ -18,17 +18,8 @@
 namespace bathyray {
 namespace {
 
-// The suite's terrain, pose and signal (bench_suite.h), at BATHYRAY_BENCH_CELLS cells.
-int BenchCells() {
-  const char* env = std::getenv("BATHYRAY_BENCH_CELLS");
-  return env ? std::max(16, std::atoi(env)) : 2001;
-}
-
-const Scene& BenchScene() {
-  static const std::unique_ptr<Scene> scene =
-      bench::MakeTerrainScene(bench::MakeTerrainMesh(BenchCells()));
-  return *scene;
-}
+int BenchCells() { return bench::EnvBenchCells(); }
+const Scene& BenchScene() { return bench::EnvBenchScene(); }
 
 RigidTransform Pose() { return bench::SuitePose(BenchCells()); }
 

@@ -20,6 +20,9 @@ bathyray_folder_library(environment FOLDER environment DEPENDS proto)
 bathyray_folder_library(actuators FOLDER actuators DEPENDS proto)
 bathyray_folder_library(dynamics FOLDER dynamics DEPENDS actuators environment proto)
 bathyray_folder_library(sensors FOLDER sensors RECURSE DEPENDS dynamics output proto)
+# The instrument presets' last-resort folder: the source tree's (sensor_presets.h).
+set_source_files_properties(sensors/sensor_presets.cpp PROPERTIES COMPILE_DEFINITIONS
+  BATHYRAY_PRESETS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/presets")
 bathyray_folder_library(guidance FOLDER guidance DEPENDS dynamics actuators environment proto)
 bathyray_folder_library(control FOLDER control DEPENDS guidance dynamics actuators proto
   EXCLUDE example_controller_main.cpp

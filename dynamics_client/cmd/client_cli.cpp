@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "dynamics_client/cmd/render_command.h"
+#include "dynamics_client/sensors/sensor_presets.h"
 #include "dynamics_client/mission/stop_signal.h"
 #include "dynamics_client/control/control_hook_chain.h"
 #include "dynamics_client/control/control_port.h"
@@ -24,6 +25,24 @@
 
 namespace bathyray {
 namespace {
+
+// `dynamics_client presets`: one line per preset, then where they were found.
+void PrintPresets() {
+  const std::vector<PresetSummary> presets = ListPresets();
+  const auto number = [](double value, const char* format) {
+    if (!(value > 0.0)) return std::string("-");
+    char text[32];
+    std::snprintf(text, sizeof text, format, value);
+    return std::string(text);
+  };
+  std::printf("%-22s %-13s %9s %8s  %s\n", "name", "kind", "freq_kHz", "range_m", "source");
+  for (const PresetSummary& p : presets) {
+    std::printf("%-22s %-13s %9s %8s  %s\n", p.name.c_str(), p.kind.c_str(),
+                number(p.frequency_hz / 1000.0, "%.1f").c_str(), number(p.max_range_m, "%.0f").c_str(),
+                p.source.c_str());
+  }
+  std::printf("(%zu presets in %s)\n", presets.size(), FindPresetDir().c_str());
+}
 
 void PrintSummary(const RunSetup& setup, const RunSummary& s, const RenderConnection& connection,
                   const std::string& out_dir) {
@@ -189,9 +208,23 @@ int DynamicsClientMain(int argc, char** argv) {
   CLI::App* render = app.add_subcommand("render", "render one frame at one pose to JSON");
   render->add_option("--scene", render_options.scene_path, "scene file or bare terrain file")
       ->required()->check(CLI::ExistingFile);
-  render->add_option("--sensor", render_options.sensor, "sensor kind: echo, sss (side-scan), mbes (multibeam), camera")
+  CLI::Option* sensor_option = render->add_option(
+      "--sensor", render_options.sensor,
+      "sensor kind: echo, sss (side-scan), mbes (multibeam), camera, fls (forward-looking "
+      "imaging), msis (mechanically scanned imaging), profiler")
       ->capture_default_str();
-  render->add_flag("--truth", render_options.truth, "side-scan: add per-sample ground truth");
+  render->add_option("--preset", render_options.preset,
+                     "instrument preset (dynamics_client presets): its spec is the base, --spec "
+                     "merges over it; sets --sensor");
+  render->add_flag("--truth", render_options.truth,
+                   "side-scan: per-sample ground truth; fls: per-cell object id and elevation");
+  render->add_option("--image", render_options.image_path,
+                     "fls: the fan picture; msis, profiler: the scan picture (.png)");
+  render->add_option("--rings", render_options.ring_spacing_m,
+                     "fls, msis, profiler: range rings on the picture every M metres (0: none)");
+  render->add_option("--pings", render_options.pings,
+                     "msis, profiler: pings rendered from ping 0 at the pose (JSON Lines out)")
+      ->capture_default_str();
   render->add_option("--pose", render_options.pose, "vehicle pose N,E,D,ROLL,PITCH,YAW (m, deg)")
       ->required()->allow_extra_args(false);
   render->add_option("--spec", render_options.spec_path, "sensor spec file (YAML/JSON)")
@@ -203,6 +236,9 @@ int DynamicsClientMain(int argc, char** argv) {
                      "camera: depth image, .png (16-bit mm) or .tiff (float32 m)");
   render->add_option("--mask", render_options.mask_path, "camera: object-id mask, 16-bit .png");
   add_farm_options(render);
+
+  CLI::App* presets = app.add_subcommand(
+      "presets", "list the instrument presets (presets/*.yaml): name, kind, frequency, range, source");
 
   // Listed in --help; run by their own executables (above).
   app.add_subcommand("import", "convert NEPTUNE or SubSim files to Bathyray files "
@@ -336,6 +372,11 @@ int DynamicsClientMain(int argc, char** argv) {
       // Frames failed on purpose by the scenario's fault schedule are not a failure.
       return summary.frames_failed == summary.frames_failed_by_faults ? 0 : 1;
     }
+    if (*presets) {
+      PrintPresets();
+      return 0;
+    }
+    render_options.sensor_given = sensor_option->count() > 0;
     auto connection = RenderConnection::Open(server, security);
     RunRenderCommand(render_options, *connection);
     std::printf("dynamics_client: wrote %s\n", render_options.out_path.c_str());

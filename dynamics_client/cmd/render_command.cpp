@@ -7,13 +7,17 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/output/camera_log.h"
+#include "dynamics_client/output/sonar_fan_image.h"
 #include "dynamics_client/sensors/default_specs.h"
+#include "dynamics_client/sensors/sensor_presets.h"
 #include "dynamics_client/transport/scene_calls.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
@@ -69,6 +73,15 @@ v1::Pose ParsePoseArgument(const std::string& text) {
 
 namespace {
 
+// The render command's --sensor spelling of each preset kind.
+std::string SensorOptionOf(const std::string& kind) {
+  if (kind == "echo_sounder") return "echo";
+  if (kind == "side_scan") return "sss";
+  if (kind == "multibeam") return "mbes";
+  if (kind == "fls" || kind == "msis" || kind == "profiler" || kind == "camera") return kind;
+  return {};
+}
+
 void WriteJson(const google::protobuf::Message& result, const std::string& path) {
   google::protobuf::util::JsonPrintOptions print;
   print.preserve_proto_field_names = true;
@@ -81,10 +94,14 @@ void WriteJson(const google::protobuf::Message& result, const std::string& path)
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
-// The default spec, with a --spec file's fields merged over it.
+// The default spec (or the preset's), with a --spec file's fields merged over it.
 template <typename Spec>
-Spec SpecFor(const Spec& defaults, const std::string& spec_path) {
+Spec SpecFor(const Spec& defaults, const std::string& spec_path, const v1::SensorConfig* preset) {
   Spec spec = defaults;
+  if (preset != nullptr) {
+    const auto* field = v1::SensorConfig::GetDescriptor()->FindFieldByNumber(preset->spec_case());
+    spec.CopyFrom(preset->GetReflection()->GetMessage(*preset, field));
+  }
   if (!spec_path.empty()) {
     Spec from_file;
     LoadMessageFile(spec_path, &from_file);
@@ -113,11 +130,45 @@ void PrepareCall(const RenderConnection& connection, grpc::ClientContext* contex
 
 }  // namespace
 
-void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& connection) {
+void RunRenderCommand(const RenderCommandOptions& given, RenderConnection& connection) {
+  RenderCommandOptions options = given;
+  std::optional<v1::SensorConfig> preset;
+  if (!options.preset.empty()) {
+    preset = LoadPreset(options.preset);
+    const std::string sensor = SensorOptionOf(SensorKindName(*preset));
+    if (sensor.empty()) {
+      throw std::invalid_argument("--preset " + options.preset + " is a " + SensorKindName(*preset) +
+                                  ", which the client samples itself; `render` renders only "
+                                  "echo, sss, mbes, fls, msis and profiler presets");
+    }
+    if (options.sensor_given && options.sensor != sensor) {
+      throw std::invalid_argument("--preset " + options.preset + " is a " + sensor +
+                                  " but --sensor is " + options.sensor);
+    }
+    options.sensor = sensor;
+  }
+  const v1::SensorConfig* const preset_spec = preset ? &*preset : nullptr;
+  const bool imaging = options.sensor == "fls" || options.sensor == "msis" || options.sensor == "profiler";
   if (options.sensor != "echo" && options.sensor != "sss" && options.sensor != "mbes" &&
-      options.sensor != "camera") {
+      options.sensor != "camera" && !imaging) {
     throw std::invalid_argument("--sensor '" + options.sensor +
-                                "' is not known (known: echo, sss, mbes, camera)");
+                                "' is not known (known: echo, sss, mbes, camera, fls, msis, profiler)");
+  }
+  if (!imaging && (!options.image_path.empty() || options.ring_spacing_m != 0.0 || options.pings != 1)) {
+    throw std::invalid_argument("--image, --rings and --pings apply to --sensor fls, msis and profiler only");
+  }
+  if (options.sensor == "fls" && options.pings != 1) {
+    throw std::invalid_argument("--pings applies to --sensor msis and profiler only");
+  }
+  if (!(options.ring_spacing_m >= 0.0) || !std::isfinite(options.ring_spacing_m)) {
+    throw std::invalid_argument("--rings must be >= 0 metres");
+  }
+  if (options.pings == 0 || options.pings > 100000) {
+    throw std::invalid_argument("--pings must be in 1 .. 100000, got " + std::to_string(options.pings));
+  }
+  if (!options.image_path.empty() &&
+      std::filesystem::path(options.image_path).extension().string() != ".png") {
+    throw std::invalid_argument("--image " + options.image_path + ": the picture is written as .png");
   }
   if (options.sensor != "camera" && (!options.depth_path.empty() || !options.mask_path.empty())) {
     throw std::invalid_argument("--depth and --mask apply to --sensor camera only");
@@ -172,7 +223,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   if (options.sensor == "echo") {
     v1::EchoSounderRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = SpecFor(DefaultEchoSounderSpec(), options.spec_path);
+    *request.mutable_spec() = SpecFor(DefaultEchoSounderSpec(), options.spec_path, preset_spec);
     v1::EchoSounderResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderEchoSounder(context, request, &result);
@@ -182,7 +233,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   } else if (options.sensor == "sss") {
     v1::SideScanRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = SpecFor(DefaultSideScanSpec(), options.spec_path);
+    *request.mutable_spec() = SpecFor(DefaultSideScanSpec(), options.spec_path, preset_spec);
     if (options.truth) request.mutable_spec()->set_ground_truth(true);
     v1::SideScanResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
@@ -200,7 +251,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
       LoadMessageFile(options.spec_path, &from_file);
       if (from_file.lamps_size() > 0) defaults.clear_lamps();
     }
-    *request.mutable_spec() = SpecFor(defaults, options.spec_path);
+    *request.mutable_spec() = SpecFor(defaults, options.spec_path, preset_spec);
     request.mutable_spec()->set_encoding(encoding);
     if (!options.depth_path.empty()) request.mutable_spec()->set_want_depth(true);
     if (!options.mask_path.empty()) request.mutable_spec()->set_want_mask(true);
@@ -216,10 +267,60 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     if (!options.mask_path.empty()) {
       WriteMaskImage(result.mask(), result.width_px(), result.height_px(), options.mask_path);
     }
+  } else if (options.sensor == "fls") {
+    v1::ImagingSonarRequest request;
+    FillContext(info.scene_id(), pose, options.seed, &request);
+    *request.mutable_spec() = SpecFor(DefaultFlsSpec(), options.spec_path, preset_spec);
+    if (options.truth) request.mutable_spec()->set_truth(true);
+    v1::ImagingSonarResult result;
+    const grpc::Status status = call([&](grpc::ClientContext* context) {
+      return connection.stub().RenderFls(context, request, &result);
+    });
+    CheckStatus("RenderFls", status);
+    WriteJson(result, options.out_path);
+    if (!options.image_path.empty()) {
+      WriteFanPng(DrawFan(FanImageOf(result), FanStyleOf(request.spec().signal(), options.ring_spacing_m)),
+                  options.image_path);
+    }
+  } else if (imaging) {
+    v1::ScanningSonarRequest request;
+    FillContext(info.scene_id(), pose, options.seed, &request);
+    *request.mutable_spec() = SpecFor(
+        options.sensor == "msis" ? DefaultMsisSpec() : DefaultProfilerSpec(), options.spec_path, preset_spec);
+    std::ofstream out(options.out_path);
+    if (!out) throw std::runtime_error(options.out_path + ": cannot write");
+    google::protobuf::util::JsonPrintOptions print;
+    print.preserve_proto_field_names = true;
+    print.always_print_primitive_fields = true;
+    std::optional<ScanImage> scan;
+    std::string line;
+    for (uint32_t ping = 0; ping < options.pings; ++ping) {
+      request.set_ping_index(ping);
+      v1::ScanningSonarResult result;
+      const grpc::Status status = call([&](grpc::ClientContext* context) {
+        return connection.stub().RenderScanningSonar(context, request, &result);
+      });
+      CheckStatus("RenderScanningSonar", status);
+      line.clear();
+      (void)google::protobuf::util::MessageToJsonString(result, &line, print);
+      out << line << '\n';
+      if (!scan) {
+        scan.emplace(request.spec().sector_start_rad(), request.spec().step_angle_rad(),
+                     result.bin_count(), result.bin_size_m());
+      }
+      scan->AddPing(result.head_angle_rad(),
+                    std::span<const float>(result.echo_db().data(), result.echo_db_size()));
+    }
+    out.close();
+    if (!out) throw std::runtime_error(options.out_path + ": write failed");
+    if (!options.image_path.empty()) {
+      WriteFanPng(DrawScan(scan->View(), FanStyleOf(request.spec().signal(), options.ring_spacing_m)),
+                  options.image_path);
+    }
   } else {
     v1::MultibeamRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = SpecFor(DefaultMultibeamSpec(), options.spec_path);
+    *request.mutable_spec() = SpecFor(DefaultMultibeamSpec(), options.spec_path, preset_spec);
     v1::MultibeamResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderMultibeam(context, request, &result);

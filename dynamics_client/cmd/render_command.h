@@ -2,7 +2,9 @@
 // in protobuf's JSON mapping with proto field names, e.g. range_m, hit_ned_m); for the
 // camera, the image itself (--out FILE.png or .jpg), with the depth (--depth FILE: .png
 // 16-bit millimetres or .tiff/.tif float32 metres) and object-id mask (--mask FILE.png,
-// 16-bit) when asked for.
+// 16-bit) when asked for. Imaging sonars: fls writes the result JSON and, with --image,
+// the fan PNG; msis and profiler render --pings pings from ping 0 at the pose and write
+// one result per line (JSON Lines) and, with --image, the scan PNG.
 #pragma once
 
 #include <string>
@@ -13,8 +15,17 @@ namespace bathyray {
 
 struct RenderCommandOptions {
   std::string scene_path;
-  // echo, sss (side-scan), mbes (multibeam) or camera.
+  // echo, sss (side-scan), mbes (multibeam), camera, fls, msis or profiler.
   std::string sensor = "echo";
+  // Whether --sensor was given (a --preset alone then sets the kind).
+  bool sensor_given = false;
+  // A presets/ instrument whose spec is the base (sensor_presets.h); --spec merges over it.
+  std::string preset;
+  // Imaging sonars: the fan / scan picture (.png), range rings every ring_spacing_m
+  // (0: none), and the pings of a scanning head.
+  std::string image_path;
+  double ring_spacing_m = 0.0;
+  uint32_t pings = 1;
   std::string pose;  // "N,E,D,ROLL,PITCH,YAW": metres and degrees
   std::string spec_path;
   std::string out_path;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "dynamics_client/dataset/world_generator.h"
+#include "dynamics_client/sensors/sensor_presets.h"
 #include "proto/message_file.h"
 
 namespace bathyray {
@@ -89,6 +90,13 @@ DatasetSetup LoadDatasetSetup(const std::string& config_path) {
   setup.config_dir = config_dir.string();
   LoadMessageFile(config_path, &setup.config);
   v1::DatasetConfig& config = setup.config;
+  for (v1::SensorConfig& sensor : *config.mutable_sensors()) {
+    try {
+      sensor = ApplyPreset(sensor);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(config_path + ": " + e.what());
+    }
+  }
   ValidateDatasetConfig(config, config_path);
   ValidateDatasetWorldConfig(config, config_path);
   for (v1::SensorConfig& sensor : *config.mutable_sensors()) {

@@ -24,6 +24,12 @@ void Restamp(double t_s, v1::RenderResult* result) {
     case v1::RenderResult::kCamera:
       result->mutable_camera()->set_t_s(t_s);
       break;
+    case v1::RenderResult::kFls:
+      result->mutable_fls()->set_t_s(t_s);
+      break;
+    case v1::RenderResult::kScanningSonar:
+      result->mutable_scanning_sonar()->set_t_s(t_s);
+      break;
     default:
       break;
   }
@@ -44,6 +50,13 @@ void StampFailedFrame(const v1::SensorConfig& config, double t_s, v1::RenderResu
       break;
     case v1::SensorConfig::kCamera:
       result->mutable_camera()->set_t_s(t_s);
+      break;
+    case v1::SensorConfig::kFls:
+      result->mutable_fls()->set_t_s(t_s);
+      break;
+    case v1::SensorConfig::kMsis:
+    case v1::SensorConfig::kProfiler:
+      result->mutable_scanning_sonar()->set_t_s(t_s);
       break;
     default:
       break;
@@ -105,7 +118,7 @@ void RenderedSensorTracks::RequestFrame(Track& track, uint64_t seq, double t_s,
     context.set_t_s(t_s);
     v1::RenderRequest request;
     request.set_sequence(seq);
-    FillSensorRequest(*track.config, context, &request);
+    FillSensorRequest(*track.config, context, &request, track.next_frame);
     stream->Send(std::move(request));
   }
 }

@@ -14,6 +14,7 @@
 #include "dynamics_client/mission/operating_area.h"
 #include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/sensors/internal/internal_sensor.h"
+#include "dynamics_client/sensors/sensor_presets.h"
 #include "proto/checks.h"
 #include "proto/message_file.h"
 #include "proto/proto_conversions.h"
@@ -31,11 +32,19 @@ std::string Resolve(const std::filesystem::path& base, const std::string& name) 
 }
 
 // The sensors a vehicle carries, then those the scenario adds for this run.
+// The vehicle's sensors and the scenario's, each with its preset merged under it.
 std::vector<v1::SensorConfig> CollectSensors(
     const v1::VehicleSpec& vehicle,
-    const google::protobuf::RepeatedPtrField<v1::SensorConfig>& extra) {
+    const google::protobuf::RepeatedPtrField<v1::SensorConfig>& extra, const std::string& source) {
   std::vector<v1::SensorConfig> sensors(vehicle.sensors().begin(), vehicle.sensors().end());
   sensors.insert(sensors.end(), extra.begin(), extra.end());
+  for (v1::SensorConfig& sensor : sensors) {
+    try {
+      sensor = ApplyPreset(sensor);
+    } catch (const std::invalid_argument& e) {
+      Fail(source, e.what());
+    }
+  }
   return sensors;
 }
 
@@ -172,7 +181,7 @@ RunSetup LoadScenarioRun(const std::string& scenario_path) {
     v.name = v.vehicle.name();
     v.initial_pose_ned = s.has_initial_pose_ned() ? s.initial_pose_ned() : DefaultStartPose();
     v.commands.assign(s.commands().begin(), s.commands().end());
-    v.sensors = CollectSensors(v.vehicle, s.sensors());
+    v.sensors = CollectSensors(v.vehicle, s.sensors(), scenario_path);
     if (s.has_mission()) v.mission = s.mission();
     setup.vehicles.push_back(std::move(v));
   } else {
@@ -199,7 +208,7 @@ RunSetup LoadScenarioRun(const std::string& scenario_path) {
       v.out_subdir = "vehicles/" + run.name();
       v.initial_pose_ned = run.has_initial_pose_ned() ? run.initial_pose_ned() : DefaultStartPose();
       v.commands.assign(run.commands().begin(), run.commands().end());
-      v.sensors = CollectSensors(v.vehicle, run.sensors());
+      v.sensors = CollectSensors(v.vehicle, run.sensors(), scenario_path);
       if (run.has_mission()) v.mission = run.mission();
       setup.vehicles.push_back(std::move(v));
     }
@@ -225,7 +234,7 @@ RunSetup MakeOpenLoopRun(const std::string& vehicle_path, double duration_s,
   for (const auto& [name, rpm] : thrust_rpm) (*command.mutable_thruster_rpm())[name] = rpm;
   for (const auto& [name, deg] : fin_deg) (*command.mutable_fin_deg())[name] = deg;
   v.commands.push_back(command);
-  v.sensors = CollectSensors(v.vehicle, {});
+  v.sensors = CollectSensors(v.vehicle, {}, vehicle_path);
   setup.scenario.set_name("open loop " + v.vehicle.name());
   setup.scenario.set_vehicle_file(vehicle_path);
   setup.scenario.set_scene_file(scene_path);

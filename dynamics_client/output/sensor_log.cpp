@@ -14,6 +14,7 @@
 #include "dynamics_client/output/csv_writer.h"
 #include "dynamics_client/output/image_codec.h"
 #include "dynamics_client/output/side_scan_waterfall.h"
+#include "dynamics_client/output/sonar_fan_image.h"
 #include "proto/number_text.h"
 #include "proto/ply_header.h"
 
@@ -246,6 +247,90 @@ class MultibeamLog final : public LogBase {
   RangeStats ranges_;
 };
 
+// NAME.png: the fan of the last rendered frame (every frame is in NAME.jsonl).
+class FlsLog final : public LogBase {
+ public:
+  FlsLog(const v1::SensorConfig& config, const std::string& base)
+      : LogBase(config, base, "fls", kFlsCsvHeader), style_(FanStyleOf(config.fls().signal())) {}
+
+  void Add(const v1::RenderResult& frame, bool late) override {
+    Count(frame, late);
+    const v1::ImagingSonarResult& image = frame.fls();
+    const bool ok = frame.status_code() == 0 && image.image_db_size() > 0;
+    float max_db = 0.0f;
+    if (ok) {
+      ++summary_.returns;
+      max_db = *std::max_element(image.image_db().begin(), image.image_db().end());
+      last_ = image;
+    }
+    csv_.Add(image.t_s()).Add(frame.sequence()).Add(static_cast<uint64_t>(frame.status_code()))
+        .Add(static_cast<uint64_t>(image.bearings_rad_size())).Add(static_cast<uint64_t>(image.bin_count()))
+        .Add(image.bin_size_m());
+    if (ok) {
+      csv_.Add(static_cast<double>(max_db));
+    } else {
+      csv_.Add(std::string_view{});
+    }
+    csv_.Add(image.rays_traced()).Add(static_cast<uint64_t>(late ? 1 : 0));
+    csv_.EndRow();
+  }
+
+  SensorSummary Finish() override {
+    SensorSummary summary = FinishBase();
+    if (last_.image_db_size() > 0) WriteFanPng(DrawFan(FanImageOf(last_), style_), base_ + ".png");
+    return summary;
+  }
+
+ private:
+  FanStyle style_;
+  v1::ImagingSonarResult last_;
+};
+
+// MSIS and profiler: a CSV row per ping (its first return), the scan image at the end.
+class ScanLog final : public LogBase {
+ public:
+  ScanLog(const v1::SensorConfig& config, const std::string& base, const v1::ScanningSonarSpec& spec,
+          const char* kind)
+      : LogBase(config, base, kind, kScanCsvHeader), spec_(spec), style_(FanStyleOf(spec.signal())) {}
+
+  void Add(const v1::RenderResult& frame, bool late) override {
+    Count(frame, late);
+    const v1::ScanningSonarResult& ping = frame.scanning_sonar();
+    const bool ok = frame.status_code() == 0;
+    if (ok && ping.detected()) {
+      ++summary_.returns;
+      ranges_.Add(ping.first_return_range_m(), &summary_);
+    }
+    csv_.Add(ping.t_s()).Add(frame.sequence()).Add(static_cast<uint64_t>(frame.status_code()))
+        .Add(ping.ping_index()).Add(ping.head_angle_rad())
+        .Add(static_cast<uint64_t>(ping.detected() ? 1 : 0));
+    if (ping.detected() && ping.first_return_ned_m_size() == 3) {
+      csv_.Add(ping.first_return_range_m());
+      for (double v : ping.first_return_ned_m()) csv_.Add(v);
+    } else {
+      for (int i = 0; i < 4; ++i) csv_.Add(std::string_view{});
+    }
+    csv_.Add(ping.rays_traced()).Add(static_cast<uint64_t>(late ? 1 : 0));
+    csv_.EndRow();
+    if (!ok || ping.echo_db_size() == 0) return;
+    if (!scan_) scan_.emplace(spec_.sector_start_rad(), spec_.step_angle_rad(), ping.bin_count(), ping.bin_size_m());
+    scan_->AddPing(ping.head_angle_rad(), std::span<const float>(ping.echo_db().data(), ping.echo_db_size()));
+  }
+
+  SensorSummary Finish() override {
+    ranges_.Finish(&summary_);
+    SensorSummary summary = FinishBase();
+    if (scan_ && scan_->pings() > 0) WriteFanPng(DrawScan(scan_->View(), style_), base_ + ".png");
+    return summary;
+  }
+
+ private:
+  v1::ScanningSonarSpec spec_;
+  FanStyle style_;
+  std::optional<ScanImage> scan_;
+  RangeStats ranges_;
+};
+
 // Camera frames: numbered image files and a CSV (output/camera_log.h).
 class CameraSensorLog final : public SensorLog {
  public:
@@ -279,6 +364,12 @@ std::unique_ptr<SensorLog> MakeSensorLog(const v1::SensorConfig& config,
       return std::make_unique<MultibeamLog>(config, base_path);
     case v1::SensorConfig::kCamera:
       return std::make_unique<CameraSensorLog>(config, base_path);
+    case v1::SensorConfig::kFls:
+      return std::make_unique<FlsLog>(config, base_path);
+    case v1::SensorConfig::kMsis:
+      return std::make_unique<ScanLog>(config, base_path, config.msis(), "msis");
+    case v1::SensorConfig::kProfiler:
+      return std::make_unique<ScanLog>(config, base_path, config.profiler(), "profiler");
     default:
       break;
   }

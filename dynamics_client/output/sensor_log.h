@@ -3,6 +3,10 @@
 //   echo-sounder: NAME.csv (EchoSounderCsvHeader), NAME.jsonl
 //   side-scan:    NAME.csv (SideScanCsvHeader), NAME_waterfall.png, NAME.jsonl
 //   multibeam:    NAME.csv (MultibeamCsvHeader), NAME.ply, NAME.jsonl
+//   fls:          NAME.csv (FlsCsvHeader), NAME.png (the last frame's fan), NAME.jsonl
+//   msis:         NAME.csv (ScanCsvHeader), NAME.png (the scan: every head angle's
+//                 latest ping, drawn head-centred, so vehicle motion smears it), NAME.jsonl
+//   profiler:     the same files as msis; the CSV rows are the profile points
 // NAME.jsonl holds every frame's full result (protobuf JSON), one per line. Rows are
 // written as frames are added, so a long run holds no frames in memory (side-scan keeps
 // one 8-bit waterfall row per ping; multibeam spools its PLY body to disk).
@@ -44,6 +48,12 @@ inline constexpr const char* kSideScanCsvHeader =
     "t_s,sequence,status_code,samples_per_channel,sample_spacing_m,rays_traced,late";
 inline constexpr const char* kMultibeamCsvHeader =
     "t_s,sequence,status_code,beams,valid_beams,min_depth_m,max_depth_m,rays_traced,late";
+
+inline constexpr const char* kFlsCsvHeader =
+    "t_s,sequence,status_code,beams,bins,bin_size_m,max_level_db,rays_traced,late";
+inline constexpr const char* kScanCsvHeader =
+    "t_s,sequence,status_code,ping_index,head_angle_rad,detected,range_m,north_m,east_m,"
+    "down_m,rays_traced,late";
 
 // One rendered sensor's log. Not thread safe; one writer per sensor.
 class SensorLog {

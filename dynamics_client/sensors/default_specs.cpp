@@ -67,6 +67,56 @@ v1::MultibeamSpec DefaultMultibeamSpec() {
   return spec;
 }
 
+namespace {
+
+void ImagingSignal(double frequency_hz, v1::SonarSignalSpec* signal) {
+  signal->set_frequency_hz(frequency_hz);
+  signal->set_source_level_db(200.0);
+  signal->set_noise_floor_db(40.0);
+  signal->set_tvg("40log");
+  signal->set_speckle(true);
+  signal->set_quantisation_min_db(40.0);
+  signal->set_quantisation_max_db(160.0);
+  signal->set_quantisation_bits(8);
+}
+
+}  // namespace
+
+v1::ImagingSonarSpec DefaultFlsSpec() {
+  v1::ImagingSonarSpec spec;
+  *spec.mutable_mount_body() = MakePoseProto(Eigen::Vector3d::Zero(), {0.0, -20.0 * kDegToRad, 0.0});
+  spec.set_beam_count(256);
+  spec.set_horizontal_aperture_rad(130.0 * kDegToRad);
+  spec.mutable_horizontal()->set_beamwidth_rad(1.0 * kDegToRad);
+  spec.mutable_vertical()->set_beamwidth_rad(20.0 * kDegToRad);
+  spec.set_elevation_rays(64);
+  spec.set_max_range_m(50.0);
+  spec.set_range_resolution_m(0.1);
+  ImagingSignal(900e3, spec.mutable_signal());
+  return spec;
+}
+
+v1::ScanningSonarSpec DefaultMsisSpec() {
+  v1::ScanningSonarSpec spec;
+  *spec.mutable_mount_body() = MakePoseProto(Eigen::Vector3d::Zero(), {0.0, 0.0, 0.0});
+  spec.set_step_angle_rad(0.9 * kDegToRad);
+  spec.mutable_horizontal()->set_beamwidth_rad(2.0 * kDegToRad);
+  spec.mutable_vertical()->set_beamwidth_rad(25.0 * kDegToRad);
+  spec.set_elevation_rays(64);
+  spec.set_max_range_m(50.0);
+  spec.set_range_resolution_m(0.05);
+  ImagingSignal(750e3, spec.mutable_signal());
+  return spec;
+}
+
+v1::ScanningSonarSpec DefaultProfilerSpec() {
+  v1::ScanningSonarSpec spec = DefaultMsisSpec();
+  spec.mutable_horizontal()->set_beamwidth_rad(1.0 * kDegToRad);
+  spec.mutable_vertical()->set_beamwidth_rad(1.0 * kDegToRad);
+  spec.set_elevation_rays(16);
+  return spec;
+}
+
 v1::CameraSpec DefaultCameraSpec() {
   v1::CameraSpec spec;
   // R_BC = Rz(90 deg): optical x = body y (starboard), optical y = -body x, z = body z.

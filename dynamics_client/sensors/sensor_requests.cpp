@@ -3,7 +3,7 @@
 namespace bathyray {
 
 void FillSensorRequest(const v1::SensorConfig& config, const v1::FrameContext& context,
-                       v1::RenderRequest* request) {
+                       v1::RenderRequest* request, uint64_t frame_index) {
   switch (config.spec_case()) {
     case v1::SensorConfig::kEchoSounder:
       *request->mutable_echo_sounder()->mutable_context() = context;
@@ -21,6 +21,18 @@ void FillSensorRequest(const v1::SensorConfig& config, const v1::FrameContext& c
       *request->mutable_camera()->mutable_context() = context;
       *request->mutable_camera()->mutable_spec() = config.camera();
       return;
+    case v1::SensorConfig::kFls:
+      *request->mutable_fls()->mutable_context() = context;
+      *request->mutable_fls()->mutable_spec() = config.fls();
+      return;
+    case v1::SensorConfig::kMsis:
+    case v1::SensorConfig::kProfiler: {
+      v1::ScanningSonarRequest* scan = request->mutable_scanning_sonar();
+      *scan->mutable_context() = context;
+      *scan->mutable_spec() = config.spec_case() == v1::SensorConfig::kMsis ? config.msis() : config.profiler();
+      scan->set_ping_index(frame_index);
+      return;
+    }
     case v1::SensorConfig::SPEC_NOT_SET:
       return;
     default:  // internal sensors (internal_sensors.proto) are not rendered

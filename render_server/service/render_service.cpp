@@ -565,6 +565,18 @@ grpc::Status RenderServiceImpl::RenderCamera(grpc::ServerContext* context,
   return RenderUnary<CameraSensor>(context, *request, response);
 }
 
+grpc::Status RenderServiceImpl::RenderFls(grpc::ServerContext* context,
+                                          const v1::ImagingSonarRequest* request,
+                                          v1::ImagingSonarResult* response) {
+  return RenderUnary<FlsSensor>(context, *request, response);
+}
+
+grpc::Status RenderServiceImpl::RenderScanningSonar(grpc::ServerContext* context,
+                                                    const v1::ScanningSonarRequest* request,
+                                                    v1::ScanningSonarResult* response) {
+  return RenderUnary<ScanningSonarSensor>(context, *request, response);
+}
+
 grpc::Status RenderServiceImpl::DoRender(const v1::RenderRequest& request,
                                          v1::RenderResult* result) {
   std::string* missing = result->mutable_missing_scene_id();
@@ -577,7 +589,8 @@ grpc::Status RenderServiceImpl::DoRender(const v1::RenderRequest& request,
   });
   if (sensor_set) return status;
   return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                      "sensor must be set (one of: echo_sounder, side_scan, multibeam, camera), "
+                      "sensor must be set (one of: echo_sounder, side_scan, multibeam, camera, fls, "
+                      "scanning_sonar), "
                       "or scene_upload");
 }
 

@@ -109,6 +109,11 @@ class RenderServiceImpl final : public v1::RenderService::Service {
                                v1::MultibeamResult* response) override;
   grpc::Status RenderCamera(grpc::ServerContext* context, const v1::CameraRequest* request,
                             v1::CameraResult* response) override;
+  grpc::Status RenderFls(grpc::ServerContext* context, const v1::ImagingSonarRequest* request,
+                         v1::ImagingSonarResult* response) override;
+  grpc::Status RenderScanningSonar(grpc::ServerContext* context,
+                                   const v1::ScanningSonarRequest* request,
+                                   v1::ScanningSonarResult* response) override;
   grpc::Status RenderStream(
       grpc::ServerContext* context,
       grpc::ServerReaderWriter<v1::RenderResult, v1::RenderRequest>* stream) override;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "render_server/acoustic/imaging_sonar.h"
 #include "render_server/acoustic/multibeam.h"
 #include "render_server/acoustic/range_bins.h"
 #include "render_server/acoustic/side_scan.h"
@@ -55,6 +56,24 @@ uint64_t RequestMemoryBytes(const v1::MultibeamRequest& request) {
   return Served(beams * 256.0 + image, image * 2.0 + bins * 8.0 + kRayScratchBytes * rays);
 }
 
+uint64_t RequestMemoryBytes(const v1::ImagingSonarRequest& request) {
+  const v1::ImagingSonarSpec& spec = request.spec();
+  const double beams = spec.beam_count();
+  const double cells = beams * RangeBinCount(spec.max_range_m(), spec.range_resolution_m());
+  const double rays = beams * AzimuthRaysOf(spec.azimuth_rays()) * (ElevationRaysOf(spec.elevation_rays()) + 1.0);
+  // The image (float) and, with truth, an id and an elevation per cell; the accumulators
+  // (intensity, and with truth elevation sum, strongest, id).
+  const double result = cells * (4.0 + (spec.truth() ? 8.0 : 0.0)) + beams * 8.0;
+  return Served(result, cells * (8.0 + (spec.truth() ? 20.0 : 0.0)) + kRayScratchBytes * rays);
+}
+
+uint64_t RequestMemoryBytes(const v1::ScanningSonarRequest& request) {
+  const v1::ScanningSonarSpec& spec = request.spec();
+  const double bins = RangeBinCount(spec.max_range_m(), spec.range_resolution_m());
+  const double rays = AzimuthRaysOf(spec.azimuth_rays()) * (ElevationRaysOf(spec.elevation_rays()) + 1.0);
+  return Served(bins * 4.0, bins * 16.0 + kRayScratchBytes * rays);
+}
+
 uint64_t RequestMemoryBytes(const v1::CameraRequest& request) {
   const v1::CameraSpec& spec = request.spec();
   const double pixels = static_cast<double>(spec.width_px()) * static_cast<double>(spec.height_px());
@@ -71,6 +90,8 @@ uint64_t RequestMemoryBytes(const v1::RenderRequest& request) {
     case v1::RenderRequest::kSideScan: return RequestMemoryBytes(request.side_scan());
     case v1::RenderRequest::kMultibeam: return RequestMemoryBytes(request.multibeam());
     case v1::RenderRequest::kCamera: return RequestMemoryBytes(request.camera());
+    case v1::RenderRequest::kFls: return RequestMemoryBytes(request.fls());
+    case v1::RenderRequest::kScanningSonar: return RequestMemoryBytes(request.scanning_sonar());
     case v1::RenderRequest::SENSOR_NOT_SET: break;
   }
   return SaturatedBytes(kReplyBaseBytes);

@@ -29,6 +29,8 @@ namespace bathyray {
 uint64_t RequestMemoryBytes(const v1::EchoSounderRequest& request);
 uint64_t RequestMemoryBytes(const v1::SideScanRequest& request);
 uint64_t RequestMemoryBytes(const v1::MultibeamRequest& request);
+uint64_t RequestMemoryBytes(const v1::ImagingSonarRequest& request);
+uint64_t RequestMemoryBytes(const v1::ScanningSonarRequest& request);
 uint64_t RequestMemoryBytes(const v1::CameraRequest& request);
 // The sensor's, or a small constant when none is set. The sensor's spec must be valid.
 uint64_t RequestMemoryBytes(const v1::RenderRequest& request);

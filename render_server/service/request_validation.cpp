@@ -9,6 +9,7 @@
 #include "proto/checks.h"
 #include "proto/proto_conversions.h"
 #include "render_server/acoustic/echo_sounder.h"
+#include "render_server/acoustic/imaging_sonar.h"
 #include "render_server/acoustic/multibeam.h"
 #include "render_server/acoustic/range_bins.h"
 #include "render_server/acoustic/side_scan.h"
@@ -245,6 +246,128 @@ grpc::Status ValidateMultibeamRequest(const v1::MultibeamRequest& request,
     return Exhausted(os.str());
   }
   return CheckSonarCommon(spec.along_track(), spec.across_track(), spec.signal(), f);
+}
+
+namespace {
+
+// What the FLS and the scanning head share: one beam's patterns and rays, the range
+// bins, the gain and the signal; `beams` beams of `bins` cells each.
+grpc::Status CheckImagingBeams(const v1::BeamPatternSpec& horizontal,
+                               const v1::BeamPatternSpec& vertical, uint32_t elevation_rays,
+                               uint32_t azimuth_rays, double max_range_m, double resolution_m,
+                               double gain_db, const v1::SonarSignalSpec& signal, uint32_t beams,
+                               const ServiceLimits& limits, const std::string& f) {
+  grpc::Status status = CheckRange(Join(f, "max_range_m"), max_range_m, limits);
+  if (!status.ok()) return status;
+  if (!(resolution_m > 0.0) || !std::isfinite(resolution_m)) {
+    return Invalid(Describe(Join(f, "range_resolution_m"), "must be > 0", resolution_m));
+  }
+  const double bins = RangeBinCount(max_range_m, resolution_m);
+  if (!(bins >= 1.0)) {
+    std::ostringstream os;
+    os << Join(f, "range_resolution_m") << " " << resolution_m
+       << " gives no range bin for max_range_m " << max_range_m;
+    return Invalid(os.str());
+  }
+  if (bins > limits.max_range_bins) {
+    std::ostringstream os;
+    os << Join(f, "range_resolution_m") << " " << resolution_m << " gives " << bins
+       << " range bins; the limit is " << limits.max_range_bins;
+    return Exhausted(os.str());
+  }
+  if (bins * beams > static_cast<double>(limits.max_image_cells)) {
+    std::ostringstream os;
+    os << f << ": " << beams << " beams x " << bins << " bins exceeds the limit of "
+       << limits.max_image_cells << " cells";
+    return Exhausted(os.str());
+  }
+  if (elevation_rays == 1 || elevation_rays > kMaxElevationRays) {
+    return Invalid(Describe(Join(f, "elevation_rays"), "must be 0 (64) or in 2 .. 4096",
+                            elevation_rays));
+  }
+  if (azimuth_rays > 256) {
+    return Invalid(Describe(Join(f, "azimuth_rays"), "must be 0 (1) or in 1 .. 256", azimuth_rays));
+  }
+  const double rays = static_cast<double>(beams) * AzimuthRaysOf(azimuth_rays) *
+                      (ElevationRaysOf(elevation_rays) + 1.0);
+  if (rays > limits.max_rays_per_request) {
+    std::ostringstream os;
+    os << Join(f, "elevation_rays") << " + 1 x azimuth_rays x beams needs " << rays
+       << " rays; the limit is " << limits.max_rays_per_request;
+    return Exhausted(os.str());
+  }
+  if (!std::isfinite(gain_db)) return Invalid(Describe(Join(f, "gain_db"), "must be finite", gain_db));
+  std::string error = ValidateBeamPatternSpec(horizontal, Join(f, "horizontal"));
+  if (error.empty()) error = ValidateBeamPatternSpec(vertical, Join(f, "vertical"));
+  if (error.empty()) error = ValidateSonarSignalSpec(signal, Join(f, "signal"));
+  return error.empty() ? grpc::Status::OK : Invalid(error);
+}
+
+// The context, the spec's presence and its mount_body; *spec_field gets "FIELD.spec".
+template <typename Request>
+grpc::Status CheckImagingFrame(const Request& request, std::string_view field,
+                               std::string* spec_field) {
+  if (!request.has_context()) return Invalid(Join(field, "context must be set"));
+  grpc::Status status = ValidateFrameContext(request.context(), Join(field, "context"));
+  if (!status.ok()) return status;
+  *spec_field = Join(field, "spec");
+  if (!request.has_spec()) return Invalid(*spec_field + " must be set");
+  const std::string mount = Join(*spec_field, "mount_body");
+  if (!request.spec().has_mount_body()) return Invalid(mount + " must be set");
+  const std::string error = ValidatePose(request.spec().mount_body(), mount);
+  return error.empty() ? grpc::Status::OK : Invalid(error);
+}
+
+}  // namespace
+
+grpc::Status ValidateImagingSonarRequest(const v1::ImagingSonarRequest& request,
+                                         const ServiceLimits& limits, std::string_view field) {
+  std::string f;
+  const grpc::Status status = CheckImagingFrame(request, field, &f);
+  if (!status.ok()) return status;
+  const v1::ImagingSonarSpec& spec = request.spec();
+  if (spec.beam_count() == 0) return Invalid(Join(f, "beam_count must be >= 1"));
+  if (spec.beam_count() > limits.max_beams) {
+    std::ostringstream os;
+    os << Join(f, "beam_count") << " " << spec.beam_count() << " exceeds the limit of "
+       << limits.max_beams;
+    return Exhausted(os.str());
+  }
+  const double aperture = spec.horizontal_aperture_rad();
+  if (!(aperture > 0.0 && aperture < std::numbers::pi)) {
+    return Invalid(Describe(Join(f, "horizontal_aperture_rad"), "must be in (0, pi)", aperture));
+  }
+  return CheckImagingBeams(spec.horizontal(), spec.vertical(), spec.elevation_rays(),
+                           spec.azimuth_rays(), spec.max_range_m(), spec.range_resolution_m(),
+                           spec.gain_db(), spec.signal(), spec.beam_count(), limits, f);
+}
+
+grpc::Status ValidateScanningSonarRequest(const v1::ScanningSonarRequest& request,
+                                          const ServiceLimits& limits, std::string_view field) {
+  std::string f;
+  const grpc::Status status = CheckImagingFrame(request, field, &f);
+  if (!status.ok()) return status;
+  const v1::ScanningSonarSpec& spec = request.spec();
+  const double step = spec.step_angle_rad();
+  if (!(step > 0.0 && step <= std::numbers::pi)) {
+    return Invalid(Describe(Join(f, "step_angle_rad"), "must be in (0, pi]", step));
+  }
+  if (!std::isfinite(spec.sector_start_rad())) {
+    return Invalid(Describe(Join(f, "sector_start_rad"), "must be finite", spec.sector_start_rad()));
+  }
+  const double sector = spec.sector_width_rad();
+  if (!(sector >= 0.0) || !std::isfinite(sector)) {
+    return Invalid(Describe(Join(f, "sector_width_rad"), "must be >= 0 (0: continuous)", sector));
+  }
+  const double tilt = spec.beam_tilt_rad();
+  if (!(std::abs(tilt) < std::numbers::pi / 2)) {
+    return Invalid(Describe(Join(f, "beam_tilt_rad"), "must be in (-pi/2, pi/2)", tilt));
+  }
+  const double snr = spec.detection_snr_db();
+  if (!std::isfinite(snr)) return Invalid(Describe(Join(f, "detection_snr_db"), "must be finite", snr));
+  return CheckImagingBeams(spec.horizontal(), spec.vertical(), spec.elevation_rays(),
+                           spec.azimuth_rays(), spec.max_range_m(), spec.range_resolution_m(),
+                           spec.gain_db(), spec.signal(), 1, limits, f);
 }
 
 namespace {

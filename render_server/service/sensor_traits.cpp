@@ -45,6 +45,19 @@ grpc::Status MultibeamSensor::Render(const SensorFrame& frame, const Request& re
   return RenderPing(MakeMultibeamParams, RenderMultibeam, frame, request.spec(), scratch, result);
 }
 
+grpc::Status FlsSensor::Render(const SensorFrame& frame, const Request& request,
+                               Scratch* scratch, Result* result) {
+  return RenderPing(MakeImagingSonarParams, RenderImagingSonar, frame, request.spec(), scratch,
+                    result);
+}
+
+grpc::Status ScanningSonarSensor::Render(const SensorFrame& frame, const Request& request,
+                                         Scratch* scratch, Result* result) {
+  RenderScanningSonar(frame.scene, frame.X_WB, MakeScanningSonarParams(request.spec()),
+                      request.ping_index(), frame.seed, frame.t_s, scratch, result);
+  return grpc::Status::OK;
+}
+
 grpc::Status CameraSensor::Render(const SensorFrame& frame, const Request& request,
                                   Scratch* scratch, Result* result) {
   try {

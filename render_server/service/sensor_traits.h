@@ -20,7 +20,9 @@
 #include "proto/frames.h"
 #include "proto/service_limits.h"
 #include "render_server/acoustic/echo_sounder.h"
+#include "render_server/acoustic/imaging_sonar.h"
 #include "render_server/acoustic/multibeam.h"
+#include "render_server/acoustic/scanning_sonar.h"
 #include "render_server/acoustic/side_scan.h"
 #include "render_server/camera/camera_context_pool.h"
 #include "render_server/camera/camera_frame.h"
@@ -109,6 +111,47 @@ struct MultibeamSensor {
   static uint64_t RaysTraced(const Result& result) { return result.rays_traced(); }
 };
 
+struct FlsSensor {
+  using Request = v1::ImagingSonarRequest;
+  using Result = v1::ImagingSonarResult;
+  using Scratch = ImagingScratch;
+  static constexpr v1::RenderRequest::SensorCase kCase = v1::RenderRequest::kFls;
+  static constexpr std::string_view kName = "fls";
+  static constexpr const char* kRpc = "RenderFls";
+
+  static const Request& Of(const v1::RenderRequest& request) { return request.fls(); }
+  static const Result& Of(const v1::RenderResult& result) { return result.fls(); }
+  static Result* MutableOf(v1::RenderResult* result) { return result->mutable_fls(); }
+  static grpc::Status Validate(const Request& request, const ServiceLimits& limits,
+                               std::string_view field) {
+    return ValidateImagingSonarRequest(request, limits, field);
+  }
+  static grpc::Status Render(const SensorFrame& frame, const Request& request, Scratch* scratch,
+                             Result* result);
+  static uint64_t RaysTraced(const Result& result) { return result.rays_traced(); }
+};
+
+// One ping of an MSIS or profiler head (the request's ping_index sets the head angle).
+struct ScanningSonarSensor {
+  using Request = v1::ScanningSonarRequest;
+  using Result = v1::ScanningSonarResult;
+  using Scratch = ImagingScratch;
+  static constexpr v1::RenderRequest::SensorCase kCase = v1::RenderRequest::kScanningSonar;
+  static constexpr std::string_view kName = "scanning_sonar";
+  static constexpr const char* kRpc = "RenderScanningSonar";
+
+  static const Request& Of(const v1::RenderRequest& request) { return request.scanning_sonar(); }
+  static const Result& Of(const v1::RenderResult& result) { return result.scanning_sonar(); }
+  static Result* MutableOf(v1::RenderResult* result) { return result->mutable_scanning_sonar(); }
+  static grpc::Status Validate(const Request& request, const ServiceLimits& limits,
+                               std::string_view field) {
+    return ValidateScanningSonarRequest(request, limits, field);
+  }
+  static grpc::Status Render(const SensorFrame& frame, const Request& request, Scratch* scratch,
+                             Result* result);
+  static uint64_t RaysTraced(const Result& result) { return result.rays_traced(); }
+};
+
 // A frame is drawn in one pass: the stop condition is checked once, before it.
 // Lens distortion coefficients that fold the image are INVALID_ARGUMENT naming
 // spec.distortion (only building the distortion plan finds them).
@@ -143,7 +186,7 @@ bool VisitSensor(v1::RenderRequest::SensorCase sensor, F&& f) {
     return true;
   };
   return visit(EchoSounderSensor{}) || visit(SideScanSensor{}) || visit(MultibeamSensor{}) ||
-         visit(CameraSensor{});
+         visit(CameraSensor{}) || visit(FlsSensor{}) || visit(ScanningSonarSensor{});
 }
 
 }  // namespace bathyray

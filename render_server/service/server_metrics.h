@@ -41,9 +41,9 @@ namespace bathyray {
 class ServerMetrics {
  public:
   // The sensor label values RecordRequest knows; any other name is counted as "other".
-  static constexpr std::array<std::string_view, 8> kSensors = {
-      "echo_sounder", "side_scan",    "multibeam",      "camera",
-      "load_scene",   "upload_scene", "describe_scene", "list_scenes"};
+  static constexpr std::array<std::string_view, 10> kSensors = {
+      "echo_sounder", "side_scan",    "multibeam",      "camera",      "fls",
+      "scanning_sonar", "load_scene", "upload_scene", "describe_scene", "list_scenes"};
   // Upper bounds of the latency histogram buckets, seconds (1-2-5 steps; +Inf implied).
   static constexpr std::array<double, 14> kLatencyBucketsS = {
       0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0};

@@ -20,7 +20,9 @@
 #include "bathyray/v1/render_service.pb.h"
 #include "proto/proto_conversions.h"
 #include "render_server/acoustic/echo_sounder.h"
+#include "render_server/acoustic/imaging_sonar.h"
 #include "render_server/acoustic/multibeam.h"
+#include "render_server/acoustic/scanning_sonar.h"
 #include "render_server/acoustic/side_scan.h"
 #include "render_server/camera/camera_params.h"
 #include "render_server/scene/scene_builder.h"
@@ -83,6 +85,10 @@ void UseAccepted(const bathyray::v1::RenderRequest& request) {
         return bathyray::ToEigen(request.side_scan().context().vehicle_pose_ned());
       case bathyray::v1::RenderRequest::kMultibeam:
         return bathyray::ToEigen(request.multibeam().context().vehicle_pose_ned());
+      case bathyray::v1::RenderRequest::kFls:
+        return bathyray::ToEigen(request.fls().context().vehicle_pose_ned());
+      case bathyray::v1::RenderRequest::kScanningSonar:
+        return bathyray::ToEigen(request.scanning_sonar().context().vehicle_pose_ned());
       default:
         return bathyray::ToEigen(request.camera().context().vehicle_pose_ned());
     }
@@ -116,6 +122,26 @@ void UseAccepted(const bathyray::v1::RenderRequest& request) {
       bathyray::v1::MultibeamResult result;
       bathyray::RenderMultibeam(FixedScene(), X_WB, params, r.context().seed(), r.context().t_s(), &scratch,
                                 &result);
+      return;
+    }
+    case bathyray::v1::RenderRequest::kFls: {
+      const bathyray::v1::ImagingSonarRequest& r = request.fls();
+      const bathyray::ImagingSonarParams params = bathyray::MakeImagingSonarParams(r.spec());
+      if (params.beam_count * params.beams.rays_per_beam() > kMaxRenderedRays) return;
+      bathyray::ImagingScratch scratch;
+      bathyray::v1::ImagingSonarResult result;
+      bathyray::RenderImagingSonar(FixedScene(), X_WB, params, r.context().seed(), r.context().t_s(),
+                                   &scratch, &result);
+      return;
+    }
+    case bathyray::v1::RenderRequest::kScanningSonar: {
+      const bathyray::v1::ScanningSonarRequest& r = request.scanning_sonar();
+      const bathyray::ScanningSonarParams params = bathyray::MakeScanningSonarParams(r.spec());
+      if (params.beam.rays_per_beam() > kMaxRenderedRays) return;
+      bathyray::ImagingScratch scratch;
+      bathyray::v1::ScanningSonarResult result;
+      bathyray::RenderScanningSonar(FixedScene(), X_WB, params, r.ping_index(), r.context().seed(),
+                                    r.context().t_s(), &scratch, &result);
       return;
     }
     case bathyray::v1::RenderRequest::kCamera:
@@ -157,6 +183,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case bathyray::v1::RenderRequest::kCamera:
       field = "camera";
       status = bathyray::ValidateCameraRequest(request.camera(), limits, field);
+      break;
+    case bathyray::v1::RenderRequest::kFls:
+      field = "fls";
+      status = bathyray::ValidateImagingSonarRequest(request.fls(), limits, field);
+      break;
+    case bathyray::v1::RenderRequest::kScanningSonar:
+      field = "scanning_sonar";
+      status = bathyray::ValidateScanningSonarRequest(request.scanning_sonar(), limits, field);
       break;
     case bathyray::v1::RenderRequest::SENSOR_NOT_SET:
       return 0;

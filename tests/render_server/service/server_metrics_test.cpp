@@ -216,7 +216,7 @@ TEST(ServerMetricsTest, ConcurrentRecordsSumExactly) {
           t % 2 == 0 ? grpc::StatusCode::OK : grpc::StatusCode::DEADLINE_EXCEEDED;
       for (int i = 0; i < kPerThread; ++i) {
         metrics.RecordRequest("echo_sounder", code, 0.004, 1000 + static_cast<uint64_t>(t));
-        metrics.RecordRequest(ServerMetrics::kSensors[static_cast<size_t>(i) % 8],
+        metrics.RecordRequest(ServerMetrics::kSensors[static_cast<size_t>(i) % ServerMetrics::kSensors.size()],
                               grpc::StatusCode::INTERNAL, 0.0, 0);
       }
     });
@@ -224,6 +224,7 @@ TEST(ServerMetricsTest, ConcurrentRecordsSumExactly) {
   for (std::thread& thread : threads) thread.join();
 
   const std::vector<Sample> s = ParseExposition(metrics.TextExposition());
+  constexpr double kKinds = ServerMetrics::kSensors.size();
   constexpr double kHalf = kThreads / 2 * kPerThread;
   EXPECT_EQ(Find(s, "bathyray_requests_total", {{"sensor", "echo_sounder"}, {"code", "OK"}}), kHalf);
   EXPECT_EQ(Find(s, "bathyray_requests_total",
@@ -232,14 +233,14 @@ TEST(ServerMetricsTest, ConcurrentRecordsSumExactly) {
   for (std::string_view sensor : ServerMetrics::kSensors) {
     EXPECT_EQ(Find(s, "bathyray_requests_total",
                    {{"sensor", std::string(sensor)}, {"code", "INTERNAL"}}),
-              kThreads * kPerThread / 8.0)
+              kThreads * kPerThread / kKinds)
         << sensor;
   }
   EXPECT_EQ(Find(s, "bathyray_rays_total"), double{kPerThread} * (1000 + 1001 + 1002 + 1003));
   EXPECT_EQ(Find(s, "bathyray_request_latency_seconds_count", {{"sensor", "echo_sounder"}}),
-            kThreads * kPerThread + kThreads * kPerThread / 8.0);
-  EXPECT_EQ(Bucket(s, "echo_sounder", 0.002), kThreads * kPerThread / 8.0);
-  EXPECT_EQ(Bucket(s, "echo_sounder", 0.005), kThreads * kPerThread * 9 / 8.0);
+            kThreads * kPerThread + kThreads * kPerThread / kKinds);
+  EXPECT_EQ(Bucket(s, "echo_sounder", 0.002), kThreads * kPerThread / kKinds);
+  EXPECT_EQ(Bucket(s, "echo_sounder", 0.005), kThreads * kPerThread * (kKinds + 1) / kKinds);
 }
 
 // A bare HTTP/1.0 GET over a socket: returns the whole response, headers included.
