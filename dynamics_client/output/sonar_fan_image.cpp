@@ -132,7 +132,9 @@ ScanImage::ScanImage(double first_angle_rad, double step_rad, uint32_t bins, dou
   if (!(step_rad > 0.0) || bins == 0 || !(bin_size_m > 0.0)) {
     throw std::invalid_argument("scan image: step_rad > 0, bins >= 1 and bin_size_m > 0 needed");
   }
-  rows_ = static_cast<uint32_t>(std::ceil(kTwoPi / step_rad - 1e-9));
+  // A step written with few digits (0.015707963 for 0.9 deg) makes a turn a hair over a
+  // whole number of steps: that is not one more row.
+  rows_ = static_cast<uint32_t>(std::ceil(kTwoPi / step_rad - 1e-4));
   levels_db_.assign(static_cast<size_t>(rows_) * bins_, std::numeric_limits<float>::quiet_NaN());
 }
 

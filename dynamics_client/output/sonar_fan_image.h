@@ -63,7 +63,7 @@ FanPicture DrawFan(const PolarImage& image, const FanStyle& style);
 FanPicture DrawScan(const PolarImage& image, const FanStyle& style);
 
 // A scanning head's pings gathered into a polar image of one row per head step over a
-// whole turn (ceil(2 pi / step) rows): each ping overwrites the row of its head angle, so
+// whole turn (ceil(2 pi / step - 1e-4) rows): each ping overwrites the row of its head angle, so
 // the picture is what the last turn saw, each row from where the vehicle was then.
 class ScanImage {
  public:

@@ -60,7 +60,8 @@ void RenderScanningSonar(const Scene& scene, const RigidTransform& X_WB,
   const RigidTransform X_WH = X_WB * params.X_BS * X_SH;
   ToProto(X_WH, result->mutable_sensor_pose_ned());
   const SonarSignal signal = MakeSonarSignal(params.beam.signal_spec, X_WH.translation().z());
-  SplitMix64 rng(MixSeed(seed, 25));
+  // The ping too, so that pings of one seed (render --pings) differ in speckle and noise.
+  SplitMix64 rng(MixSeed(MixSeed(seed, 25), ping));
   const double bearing = 0.0;
   result->set_rays_traced(AccumulateImagingBeams(scene, X_WH, std::span<const double>(&bearing, 1),
                                                  params.beam_tilt_rad, params.beam, signal,

@@ -73,6 +73,12 @@ TEST(SonarFanImageTest, ScanImageDrawsEachHeadAngleHeadCentred) {
   EXPECT_EQ(scan.pings(), 2u);
 }
 
+// 0.9 deg written as 0.015707963 rad is a hair short: still 400 rows, none left empty.
+TEST(SonarFanImageTest, AStepWrittenWithFewDigitsGivesTheWholeNumberOfRows) {
+  EXPECT_EQ(ScanImage(0.0, 0.015707963, 4, 1.0).View().rows, 400u);
+  EXPECT_EQ(ScanImage(0.0, 0.0157, 4, 1.0).View().rows, 401u);
+}
+
 TEST(SonarFanImageTest, BadImagesAreRefused) {
   std::vector<float> levels(5, 0.0f);
   EXPECT_THROW(DrawFan(PolarImage{0.0, 0.1, 3, 10, 1.0, levels}, FanStyle{}), std::invalid_argument);

@@ -140,6 +140,21 @@ TEST(ScanningSonarTest, MovingVehicleSmearsTheWallByTheDistanceTravelled) {
   EXPECT_NEAR(smear_m, travelled_m, 2 * 0.05);
 }
 
+// The ping index takes part in the randomness: two pings of one seed differ in noise.
+TEST(ScanningSonarTest, PingsOfOneSeedDifferInNoise) {
+  const auto scene = BuildScene(testing::FlatScene(30.0));
+  const ScanningSonarParams params = MakeScanningSonarParams(Msis());
+  const Eigen::Vector3d p(200.0, 200.0, 20.0);
+  const v1::ScanningSonarResult a = Ping(*scene, params, p, 0);
+  const v1::ScanningSonarResult again = Ping(*scene, params, p, 0);
+  const v1::ScanningSonarResult b = Ping(*scene, params, p, 400);  // the same head angle
+  EXPECT_EQ(a.SerializeAsString(), again.SerializeAsString());
+  ASSERT_EQ(a.echo_db_size(), b.echo_db_size());
+  int differ = 0;
+  for (int k = 0; k < a.echo_db_size(); ++k) differ += a.echo_db(k) != b.echo_db(k);
+  EXPECT_GT(differ, a.echo_db_size() / 2);
+}
+
 // A pencil beam (the profiler) on a flat seabed: the first return of a head looking
 // straight down is the altitude.
 TEST(ScanningSonarTest, ProfilerPencilBeamFindsTheAltitude) {
