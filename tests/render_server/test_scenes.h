@@ -1,7 +1,9 @@
 // Scenes for render_server tests, written in memory so each test states its truth.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -73,6 +75,24 @@ inline std::string BoxOff(double sx, double sy, double sz) {
        << "\n";
   }
   os << "4 1 3 2 0\n4 6 7 5 4\n4 4 5 1 0\n4 3 7 6 2\n4 2 6 4 0\n4 5 7 3 1\n";
+  return os.str();
+}
+
+// A vertical cylindrical wall of radius_m, `segments` flat panels, from z = 0 up to
+// z = -height_m (its mesh frame origin at the centre of its base).
+inline std::string CylinderWallOff(double radius_m, double height_m, int segments) {
+  std::ostringstream os;
+  os.precision(12);
+  os << "OFF\n" << 2 * segments << " " << segments << " 0\n";
+  for (int i = 0; i < segments; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / segments;
+    os << radius_m * std::cos(a) << " " << radius_m * std::sin(a) << " 0\n";
+    os << radius_m * std::cos(a) << " " << radius_m * std::sin(a) << " " << -height_m << "\n";
+  }
+  for (int i = 0; i < segments; ++i) {
+    const int j = (i + 1) % segments;
+    os << "4 " << 2 * i << " " << 2 * j << " " << 2 * j + 1 << " " << 2 * i + 1 << "\n";
+  }
   return os.str();
 }
 

@@ -16,24 +16,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// A vertical cylindrical wall of radius_m, `segments` flat panels, from z = 0 up to
-// z = -height_m (its mesh frame origin at the centre of its base).
-std::string CylinderWallOff(double radius_m, double height_m, int segments) {
-  std::ostringstream os;
-  os.precision(12);
-  os << "OFF\n" << 2 * segments << " " << segments << " 0\n";
-  for (int i = 0; i < segments; ++i) {
-    const double a = 2.0 * std::numbers::pi * i / segments;
-    os << radius_m * std::cos(a) << " " << radius_m * std::sin(a) << " 0\n";
-    os << radius_m * std::cos(a) << " " << radius_m * std::sin(a) << " " << -height_m << "\n";
-  }
-  for (int i = 0; i < segments; ++i) {
-    const int j = (i + 1) % segments;
-    os << "4 " << 2 * i << " " << 2 * j << " " << 2 * j + 1 << " " << 2 * i + 1 << "\n";
-  }
-  return os.str();
-}
-
 // Flat seabed 30 m deep with a 20 m high wall of radius_m around (north, east).
 v1::SceneDescription WallScene(double north_m, double east_m, double radius_m) {
   v1::SceneDescription scene = testing::FlatScene(30.0);
@@ -41,7 +23,7 @@ v1::SceneDescription WallScene(double north_m, double east_m, double radius_m) {
   wall->set_id(7);
   wall->set_name("wall");
   wall->mutable_mesh()->set_name("wall.off");
-  wall->mutable_mesh()->set_content(CylinderWallOff(radius_m, 20.0, 720));
+  wall->mutable_mesh()->set_content(testing::CylinderWallOff(radius_m, 20.0, 720));
   *wall->mutable_pose_ned() = MakePoseProto({north_m, east_m, 30.0}, RollPitchYaw{});
   return scene;
 }
