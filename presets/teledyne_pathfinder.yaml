@@ -3,9 +3,9 @@
 name: teledyne_pathfinder
 rate_hz: 5             # sheet: ping rate up to 10 Hz; 5 Hz chosen
 dvl:
-  mount_body:          # not on the sheet: under the hull, instrument axis down
+  mount_body:          # not on the sheet: under the hull, instrument axis (S +z) down body +z
     position_m: {x: 0, y: 0, z: 0.2}
-    orientation: {w: 0.7071067811865476, x: 0, y: -0.7071067811865476, z: 0}
+    orientation: {w: 1, x: 0, y: 0, z: 0}
   beam_angle_rad: 0.523598776       # sheet: four beams, 30 deg beam angle (Janus)
   beam_azimuth_offset_rad: 0.785398163  # not on the sheet: beams at 45 deg to the body axes chosen
   min_altitude_m: 0.3               # sheet: minimum altitude 0.3 m

@@ -138,6 +138,28 @@ grpc::Status CheckSonarCommon(const v1::BeamPatternSpec& along, const v1::BeamPa
   return error.empty() ? grpc::Status::OK : Invalid(error);
 }
 
+// range_resolution_m > 0 giving at least one bin and at most the limit; *bins the count.
+grpc::Status CheckRangeBins(const std::string& f, double max_range_m, double resolution_m,
+                            const ServiceLimits& limits, double* bins) {
+  if (!(resolution_m > 0.0) || !std::isfinite(resolution_m)) {
+    return Invalid(Describe(Join(f, "range_resolution_m"), "must be > 0", resolution_m));
+  }
+  *bins = RangeBinCount(max_range_m, resolution_m);
+  if (!(*bins >= 1.0)) {
+    std::ostringstream os;
+    os << Join(f, "range_resolution_m") << " " << resolution_m << " gives no range bin for max_range_m "
+       << max_range_m;
+    return Invalid(os.str());
+  }
+  if (*bins > limits.max_range_bins) {
+    std::ostringstream os;
+    os << Join(f, "range_resolution_m") << " " << resolution_m << " gives " << *bins
+       << " range bins; the limit is " << limits.max_range_bins;
+    return Exhausted(os.str());
+  }
+  return grpc::Status::OK;
+}
+
 grpc::Status CheckTransducer(const v1::SideScanTransducer& t, std::string_view field) {
   std::string error = ValidateVector3(t.position_body_m(), Join(field, "position_body_m"));
   if (!error.empty()) return Invalid(error);
@@ -213,23 +235,9 @@ grpc::Status ValidateMultibeamRequest(const v1::MultibeamRequest& request,
                             spec.swath_angle_rad()));
   }
   if (!(status = CheckRange(Join(f, "max_range_m"), spec.max_range_m(), limits)).ok()) return status;
-  const double resolution = spec.range_resolution_m();
-  if (!(resolution > 0.0) || !std::isfinite(resolution)) {
-    return Invalid(Describe(Join(f, "range_resolution_m"), "must be > 0", resolution));
-  }
-  const double bins = RangeBinCount(spec.max_range_m(), resolution);
-  if (!(bins >= 1.0)) {
-    std::ostringstream os;
-    os << Join(f, "range_resolution_m") << " " << resolution << " gives no range bin for max_range_m "
-       << spec.max_range_m();
-    return Invalid(os.str());
-  }
-  if (bins > limits.max_range_bins) {
-    std::ostringstream os;
-    os << Join(f, "range_resolution_m") << " " << resolution << " gives " << bins
-       << " range bins; the limit is " << limits.max_range_bins;
-    return Exhausted(os.str());
-  }
+  double bins = 0.0;
+  status = CheckRangeBins(f, spec.max_range_m(), spec.range_resolution_m(), limits, &bins);
+  if (!status.ok()) return status;
   if (spec.water_column() && bins * spec.beam_count() > limits.max_image_cells) {
     std::ostringstream os;
     os << Join(f, "water_column") << ": " << spec.beam_count() << " beams x " << bins
@@ -259,22 +267,9 @@ grpc::Status CheckImagingBeams(const v1::BeamPatternSpec& horizontal,
                                const ServiceLimits& limits, const std::string& f) {
   grpc::Status status = CheckRange(Join(f, "max_range_m"), max_range_m, limits);
   if (!status.ok()) return status;
-  if (!(resolution_m > 0.0) || !std::isfinite(resolution_m)) {
-    return Invalid(Describe(Join(f, "range_resolution_m"), "must be > 0", resolution_m));
-  }
-  const double bins = RangeBinCount(max_range_m, resolution_m);
-  if (!(bins >= 1.0)) {
-    std::ostringstream os;
-    os << Join(f, "range_resolution_m") << " " << resolution_m
-       << " gives no range bin for max_range_m " << max_range_m;
-    return Invalid(os.str());
-  }
-  if (bins > limits.max_range_bins) {
-    std::ostringstream os;
-    os << Join(f, "range_resolution_m") << " " << resolution_m << " gives " << bins
-       << " range bins; the limit is " << limits.max_range_bins;
-    return Exhausted(os.str());
-  }
+  double bins = 0.0;
+  status = CheckRangeBins(f, max_range_m, resolution_m, limits, &bins);
+  if (!status.ok()) return status;
   if (bins * beams > static_cast<double>(limits.max_image_cells)) {
     std::ostringstream os;
     os << f << ": " << beams << " beams x " << bins << " bins exceeds the limit of "

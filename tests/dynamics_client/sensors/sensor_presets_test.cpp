@@ -122,6 +122,30 @@ TEST(SensorPresetsTest, BathyrayPresetsDirComesFirst) {
   EXPECT_NE(FindPresetDir(), dir);
 }
 
+// Each preset looks where its kind looks from the mount: DVL instrument axis (S +z),
+// echo-sounder and multibeam boresight (S +x) down body +z; FLS boresight ahead; an
+// MSIS head turning about body z.
+TEST(SensorPresetsTest, MountsLookWhereTheirKindLooks) {
+  for (const PresetSummary& p : ListPresets()) {
+    const v1::SensorConfig preset = LoadPreset(p.name);
+    const auto* field = v1::SensorConfig::GetDescriptor()->FindFieldByNumber(preset.spec_case());
+    const auto& spec = preset.GetReflection()->GetMessage(preset, field);
+    const auto* mount_field = spec.GetDescriptor()->FindFieldByName("mount_body");
+    if (mount_field == nullptr) continue;  // side-scan: transducers abeam by definition
+    const Eigen::Matrix3d R_BS =
+        ToEigen(static_cast<const v1::Pose&>(spec.GetReflection()->GetMessage(spec, mount_field))).linear();
+    if (p.kind == "dvl") {
+      EXPECT_GT((R_BS * Eigen::Vector3d::UnitZ()).z(), 0.99) << p.name;
+    } else if (p.kind == "echo_sounder" || p.kind == "multibeam") {
+      EXPECT_GT((R_BS * Eigen::Vector3d::UnitX()).z(), 0.99) << p.name;
+    } else if (p.kind == "fls") {
+      EXPECT_GT((R_BS * Eigen::Vector3d::UnitX()).x(), 0.9) << p.name;
+    } else if (p.kind == "msis") {
+      EXPECT_GT((R_BS * Eigen::Vector3d::UnitZ()).z(), 0.99) << p.name;
+    }
+  }
+}
+
 // Every preset renders on a flat scene through the embedded service without error
 // (so inside the service's request limits); the internal ones make their sensor.
 TEST(SensorPresetsTest, EveryPresetRendersOnAFlatSceneInsideTheLimits) {

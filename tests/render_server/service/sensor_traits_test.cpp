@@ -77,7 +77,7 @@ TEST(SensorTraitsTest, VisitSensorCallsExactlyTheKindSetAndCoversTheOneof) {
       visited.insert(name);
     }
   }
-  EXPECT_EQ(visited.size(), 4u);
+  EXPECT_EQ(visited.size(), 6u);
   int calls = 0;
   EXPECT_FALSE(VisitSensor(v1::RenderRequest::SENSOR_NOT_SET, [&](auto) { ++calls; }));
   EXPECT_EQ(calls, 0);
