@@ -106,6 +106,8 @@ if [ "$components" = 1 ]; then
   run echo_sounder echo_sounder_bench "" -- "${comp_flags[@]}"
   run sonar sonar_bench "BATHYRAY_BENCH_CELLS=$sonar_cells" BATHYRAY_BENCH_CELLS="$sonar_cells" -- \
     "${comp_flags[@]}"
+  run imaging_sonar imaging_sonar_bench "BATHYRAY_BENCH_CELLS=$sonar_cells" \
+    BATHYRAY_BENCH_CELLS="$sonar_cells" -- "${comp_flags[@]}"
   run dynamics dynamics_bench "" -- "${comp_flags[@]}"
   run internal_sensors internal_sensors_bench "" -- "${comp_flags[@]}"
   # camera_bench prints its own table of medians (not Google Benchmark).
@@ -128,7 +130,7 @@ if [ "$components" = 1 ]; then
     printf '%s\tcamera_bench\t%s\t%s\tLP_NUM_THREADS=%s\n' "$id" "$status" "$id.txt" "$lp" >> "$manifest"
   done
 else
-  for b in echo_sounder_bench sonar_bench dynamics_bench internal_sensors_bench camera_bench; do
+  for b in echo_sounder_bench sonar_bench imaging_sonar_bench dynamics_bench internal_sensors_bench camera_bench; do
     printf '%s\t%s\tskipped (--%s)\t\t\n' "${b%_bench}" "$b" "$mode" >> "$manifest"
   done
 fi
