@@ -15,11 +15,10 @@
 
 #include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/output/camera_log.h"
+#include "dynamics_client/cmd/render_spec.h"
 #include "dynamics_client/output/sonar_fan_image.h"
-#include "dynamics_client/sensors/default_specs.h"
 #include "dynamics_client/sensors/sensor_presets.h"
 #include "dynamics_client/transport/scene_calls.h"
-#include "proto/message_file.h"
 #include "proto/proto_conversions.h"
 #include "proto/scene_upload.h"
 #include "proto/units.h"
@@ -94,22 +93,6 @@ void WriteJson(const google::protobuf::Message& result, const std::string& path)
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
-// The default spec (or the preset's), with a --spec file's fields merged over it.
-template <typename Spec>
-Spec SpecFor(const Spec& defaults, const std::string& spec_path, const v1::SensorConfig* preset) {
-  Spec spec = defaults;
-  if (preset != nullptr) {
-    const auto* field = v1::SensorConfig::GetDescriptor()->FindFieldByNumber(preset->spec_case());
-    spec.CopyFrom(preset->GetReflection()->GetMessage(*preset, field));
-  }
-  if (!spec_path.empty()) {
-    Spec from_file;
-    LoadMessageFile(spec_path, &from_file);
-    spec.MergeFrom(from_file);
-  }
-  return spec;
-}
-
 template <typename Request>
 void FillContext(const std::string& scene_id, const v1::Pose& pose, uint64_t seed,
                  Request* request) {
@@ -149,11 +132,7 @@ void RunRenderCommand(const RenderCommandOptions& given, RenderConnection& conne
   }
   const v1::SensorConfig* const preset_spec = preset ? &*preset : nullptr;
   const bool imaging = options.sensor == "fls" || options.sensor == "msis" || options.sensor == "profiler";
-  if (options.sensor != "echo" && options.sensor != "sss" && options.sensor != "mbes" &&
-      options.sensor != "camera" && !imaging) {
-    throw std::invalid_argument("--sensor '" + options.sensor +
-                                "' is not known (known: echo, sss, mbes, camera, fls, msis, profiler)");
-  }
+  CheckRenderSensorKind(options.sensor);
   if (!imaging && (!options.image_path.empty() || options.ring_spacing_m != 0.0 || options.pings != 1)) {
     throw std::invalid_argument("--image, --rings and --pings apply to --sensor fls, msis and profiler only");
   }
@@ -223,7 +202,7 @@ void RunRenderCommand(const RenderCommandOptions& given, RenderConnection& conne
   if (options.sensor == "echo") {
     v1::EchoSounderRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = SpecFor(DefaultEchoSounderSpec(), options.spec_path, preset_spec);
+    *request.mutable_spec() = ResolveEchoSounderSpec(options.spec_path, preset_spec);
     v1::EchoSounderResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderEchoSounder(context, request, &result);
@@ -233,8 +212,7 @@ void RunRenderCommand(const RenderCommandOptions& given, RenderConnection& conne
   } else if (options.sensor == "sss") {
     v1::SideScanRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = SpecFor(DefaultSideScanSpec(), options.spec_path, preset_spec);
-    if (options.truth) request.mutable_spec()->set_ground_truth(true);
+    *request.mutable_spec() = ResolveSideScanSpec(options.spec_path, options.truth, preset_spec);
     v1::SideScanResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderSideScan(context, request, &result);
@@ -244,14 +222,7 @@ void RunRenderCommand(const RenderCommandOptions& given, RenderConnection& conne
   } else if (options.sensor == "camera") {
     v1::CameraRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    v1::CameraSpec defaults = DefaultCameraSpec();
-    if (!options.spec_path.empty()) {
-      // Lamps listed in the file replace the default pair instead of adding to it.
-      v1::CameraSpec from_file;
-      LoadMessageFile(options.spec_path, &from_file);
-      if (from_file.lamps_size() > 0) defaults.clear_lamps();
-    }
-    *request.mutable_spec() = SpecFor(defaults, options.spec_path, preset_spec);
+    *request.mutable_spec() = ResolveCameraSpec(options.spec_path);
     request.mutable_spec()->set_encoding(encoding);
     if (!options.depth_path.empty()) request.mutable_spec()->set_want_depth(true);
     if (!options.mask_path.empty()) request.mutable_spec()->set_want_mask(true);
@@ -270,8 +241,7 @@ void RunRenderCommand(const RenderCommandOptions& given, RenderConnection& conne
   } else if (options.sensor == "fls") {
     v1::ImagingSonarRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = SpecFor(DefaultFlsSpec(), options.spec_path, preset_spec);
-    if (options.truth) request.mutable_spec()->set_truth(true);
+    *request.mutable_spec() = ResolveFlsSpec(options.spec_path, options.truth, preset_spec);
     v1::ImagingSonarResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderFls(context, request, &result);
@@ -285,8 +255,7 @@ void RunRenderCommand(const RenderCommandOptions& given, RenderConnection& conne
   } else if (imaging) {
     v1::ScanningSonarRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = SpecFor(
-        options.sensor == "msis" ? DefaultMsisSpec() : DefaultProfilerSpec(), options.spec_path, preset_spec);
+    *request.mutable_spec() = ResolveScanningSonarSpec(options.sensor, options.spec_path, preset_spec);
     std::ofstream out(options.out_path);
     if (!out) throw std::runtime_error(options.out_path + ": cannot write");
     google::protobuf::util::JsonPrintOptions print;
@@ -320,7 +289,7 @@ void RunRenderCommand(const RenderCommandOptions& given, RenderConnection& conne
   } else {
     v1::MultibeamRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = SpecFor(DefaultMultibeamSpec(), options.spec_path, preset_spec);
+    *request.mutable_spec() = ResolveMultibeamSpec(options.spec_path, preset_spec);
     v1::MultibeamResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderMultibeam(context, request, &result);
