@@ -112,6 +112,10 @@ install(TARGETS render_server dynamics_client dynamics_client-dataset dynamics_c
         RUNTIME DESTINATION bin)
 install(TARGETS bathyray_render_service bathyray_schema LIBRARY DESTINATION lib/bathyray)
 
+# The instrument presets (dynamics_client/sensors/sensor_presets.h finds them at
+# PREFIX/share/bathyray/presets beside PREFIX/bin).
+install(DIRECTORY presets/ DESTINATION share/bathyray/presets FILES_MATCHING PATTERN "*.yaml")
+
 if(BATHYRAY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 
 #include "dynamics_client/cmd/render_command.h"
+#include "dynamics_client/sensors/sensor_presets.h"
 #include "dynamics_client/cmd/render_spec.h"
 #include "dynamics_client/cmd/scene_bundle_command.h"
 #include "dynamics_client/mission/stop_signal.h"
@@ -27,6 +28,24 @@
 
 namespace bathyray {
 namespace {
+
+// `dynamics_client presets`: one line per preset, then where they were found.
+void PrintPresets() {
+  const std::vector<PresetSummary> presets = ListPresets();
+  const auto number = [](double value, const char* format) {
+    if (!(value > 0.0)) return std::string("-");
+    char text[32];
+    std::snprintf(text, sizeof text, format, value);
+    return std::string(text);
+  };
+  std::printf("%-22s %-13s %9s %8s  %s\n", "name", "kind", "freq_kHz", "range_m", "source");
+  for (const PresetSummary& p : presets) {
+    std::printf("%-22s %-13s %9s %8s  %s\n", p.name.c_str(), p.kind.c_str(),
+                number(p.frequency_hz / 1000.0, "%.1f").c_str(), number(p.max_range_m, "%.0f").c_str(),
+                p.source.c_str());
+  }
+  std::printf("(%zu presets in %s)\n", presets.size(), FindPresetDir().c_str());
+}
 
 void PrintSummary(const RunSetup& setup, const RunSummary& s, const RenderConnection& connection,
                   const std::string& out_dir) {
@@ -194,9 +213,23 @@ int DynamicsClientMain(int argc, char** argv) {
   CLI::App* render = app.add_subcommand("render", "render one frame at one pose to JSON");
   render->add_option("--scene", render_options.scene_path, "scene file or bare terrain file")
       ->required()->check(CLI::ExistingFile);
-  render->add_option("--sensor", render_options.sensor, "sensor kind: echo, sss (side-scan), mbes (multibeam), camera")
+  CLI::Option* sensor_option = render->add_option(
+      "--sensor", render_options.sensor,
+      "sensor kind: echo, sss (side-scan), mbes (multibeam), camera, fls (forward-looking "
+      "imaging), msis (mechanically scanned imaging), profiler")
       ->capture_default_str();
-  render->add_flag("--truth", render_options.truth, "side-scan: add per-sample ground truth");
+  render->add_option("--preset", render_options.preset,
+                     "instrument preset (dynamics_client presets): its spec is the base, --spec "
+                     "merges over it; sets --sensor");
+  render->add_flag("--truth", render_options.truth,
+                   "side-scan: per-sample ground truth; fls: per-cell object id and elevation");
+  render->add_option("--image", render_options.image_path,
+                     "fls: the fan picture; msis, profiler: the scan picture (.png)");
+  render->add_option("--rings", render_options.ring_spacing_m,
+                     "fls, msis, profiler: range rings on the picture every M metres (0: none)");
+  render->add_option("--pings", render_options.pings,
+                     "msis, profiler: pings rendered from ping 0 at the pose (JSON Lines out)")
+      ->capture_default_str();
   CLI::Option* pose_option =
       render->add_option("--pose", render_options.pose, "vehicle pose N,E,D,ROLL,PITCH,YAW (m, deg)")
           ->allow_extra_args(false);
@@ -213,15 +246,17 @@ int DynamicsClientMain(int argc, char** argv) {
   render->add_option("--mask", render_options.mask_path, "camera: object-id mask, 16-bit .png");
   add_farm_options(render);
 
+  CLI::App* presets = app.add_subcommand(
+      "presets", "list the instrument presets (presets/*.yaml): name, kind, frequency, range, source");
   // For clients that do not read Bathyray's files themselves (the Python package).
   std::string spec_sensor = "echo", spec_path, spec_out;
   bool spec_truth = false;
   CLI::App* spec = app.add_subcommand(
       "spec", "write the sensor spec `render` would send (default merged with --spec)");
-  spec->add_option("--sensor", spec_sensor, "sensor kind: echo, sss, mbes, camera")
+  spec->add_option("--sensor", spec_sensor, "sensor kind: echo, sss, mbes, camera, fls, msis, profiler")
       ->capture_default_str();
   spec->add_option("--spec", spec_path, "sensor spec file (YAML/JSON)")->check(CLI::ExistingFile);
-  spec->add_flag("--truth", spec_truth, "side-scan: ground truth on");
+  spec->add_flag("--truth", spec_truth, "side-scan, fls: ground truth on");
   spec->add_option("--out", spec_out, "output: FILE.pb (binary protobuf) or JSON")->required();
   std::string bundle_scene, bundle_out;
   CLI::App* bundle = app.add_subcommand(
@@ -364,6 +399,11 @@ int DynamicsClientMain(int argc, char** argv) {
       // Frames failed on purpose by the scenario's fault schedule are not a failure.
       return summary.frames_failed == summary.frames_failed_by_faults ? 0 : 1;
     }
+    if (*presets) {
+      PrintPresets();
+      return 0;
+    }
+    render_options.sensor_given = sensor_option->count() > 0;
     if (*spec) {
       WriteResolvedSpec(spec_sensor, spec_path, spec_truth, spec_out);
       return 0;

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -15,6 +17,8 @@
 #include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/output/camera_log.h"
 #include "dynamics_client/cmd/render_spec.h"
+#include "dynamics_client/output/sonar_fan_image.h"
+#include "dynamics_client/sensors/sensor_presets.h"
 #include "dynamics_client/transport/scene_calls.h"
 #include "proto/geodesy.h"
 #include "proto/number_text.h"
@@ -105,6 +109,15 @@ v1::Pose ParseGeoPoseArgument(const std::string& text, const v1::SceneInfo& info
 
 namespace {
 
+// The render command's --sensor spelling of each preset kind.
+std::string SensorOptionOf(const std::string& kind) {
+  if (kind == "echo_sounder") return "echo";
+  if (kind == "side_scan") return "sss";
+  if (kind == "multibeam") return "mbes";
+  if (kind == "fls" || kind == "msis" || kind == "profiler" || kind == "camera") return kind;
+  return {};
+}
+
 void WriteJson(const google::protobuf::Message& result, const std::string& path) {
   google::protobuf::util::JsonPrintOptions print;
   print.preserve_proto_field_names = true;
@@ -137,8 +150,42 @@ void PrepareCall(const RenderConnection& connection, grpc::ClientContext* contex
 
 }  // namespace
 
-void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& connection) {
+void RunRenderCommand(const RenderCommandOptions& given, RenderConnection& connection) {
+  RenderCommandOptions options = given;
+  std::optional<v1::SensorConfig> preset;
+  if (!options.preset.empty()) {
+    preset = LoadPreset(options.preset);
+    const std::string sensor = SensorOptionOf(SensorKindName(*preset));
+    if (sensor.empty()) {
+      throw std::invalid_argument("--preset " + options.preset + " is a " + SensorKindName(*preset) +
+                                  ", which the client samples itself; `render` renders only "
+                                  "echo, sss, mbes, fls, msis and profiler presets");
+    }
+    if (options.sensor_given && options.sensor != sensor) {
+      throw std::invalid_argument("--preset " + options.preset + " is a " + sensor +
+                                  " but --sensor is " + options.sensor);
+    }
+    options.sensor = sensor;
+  }
+  const v1::SensorConfig* const preset_spec = preset ? &*preset : nullptr;
+  const bool imaging = options.sensor == "fls" || options.sensor == "msis" || options.sensor == "profiler";
   CheckRenderSensorKind(options.sensor);
+  if (!imaging && (!options.image_path.empty() || options.ring_spacing_m != 0.0 || options.pings != 1)) {
+    throw std::invalid_argument("--image, --rings and --pings apply to --sensor fls, msis and profiler only");
+  }
+  if (options.sensor == "fls" && options.pings != 1) {
+    throw std::invalid_argument("--pings applies to --sensor msis and profiler only");
+  }
+  if (!(options.ring_spacing_m >= 0.0) || !std::isfinite(options.ring_spacing_m)) {
+    throw std::invalid_argument("--rings must be >= 0 metres");
+  }
+  if (options.pings == 0 || options.pings > 100000) {
+    throw std::invalid_argument("--pings must be in 1 .. 100000, got " + std::to_string(options.pings));
+  }
+  if (!options.image_path.empty() &&
+      std::filesystem::path(options.image_path).extension().string() != ".png") {
+    throw std::invalid_argument("--image " + options.image_path + ": the picture is written as .png");
+  }
   if (options.sensor != "camera" && (!options.depth_path.empty() || !options.mask_path.empty())) {
     throw std::invalid_argument("--depth and --mask apply to --sensor camera only");
   }
@@ -199,7 +246,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   if (options.sensor == "echo") {
     v1::EchoSounderRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = ResolveEchoSounderSpec(options.spec_path);
+    *request.mutable_spec() = ResolveEchoSounderSpec(options.spec_path, preset_spec);
     v1::EchoSounderResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderEchoSounder(context, request, &result);
@@ -209,7 +256,7 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
   } else if (options.sensor == "sss") {
     v1::SideScanRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = ResolveSideScanSpec(options.spec_path, options.truth);
+    *request.mutable_spec() = ResolveSideScanSpec(options.spec_path, options.truth, preset_spec);
     v1::SideScanResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderSideScan(context, request, &result);
@@ -235,10 +282,58 @@ void RunRenderCommand(const RenderCommandOptions& options, RenderConnection& con
     if (!options.mask_path.empty()) {
       WriteMaskImage(result.mask(), result.width_px(), result.height_px(), options.mask_path);
     }
+  } else if (options.sensor == "fls") {
+    v1::ImagingSonarRequest request;
+    FillContext(info.scene_id(), pose, options.seed, &request);
+    *request.mutable_spec() = ResolveFlsSpec(options.spec_path, options.truth, preset_spec);
+    v1::ImagingSonarResult result;
+    const grpc::Status status = call([&](grpc::ClientContext* context) {
+      return connection.stub().RenderFls(context, request, &result);
+    });
+    CheckStatus("RenderFls", status);
+    WriteJson(result, options.out_path);
+    if (!options.image_path.empty()) {
+      WriteFanPng(DrawFan(FanImageOf(result), FanStyleOf(request.spec().signal(), options.ring_spacing_m)),
+                  options.image_path);
+    }
+  } else if (imaging) {
+    v1::ScanningSonarRequest request;
+    FillContext(info.scene_id(), pose, options.seed, &request);
+    *request.mutable_spec() = ResolveScanningSonarSpec(options.sensor, options.spec_path, preset_spec);
+    std::ofstream out(options.out_path);
+    if (!out) throw std::runtime_error(options.out_path + ": cannot write");
+    google::protobuf::util::JsonPrintOptions print;
+    print.preserve_proto_field_names = true;
+    print.always_print_primitive_fields = true;
+    std::optional<ScanImage> scan;
+    std::string line;
+    for (uint32_t ping = 0; ping < options.pings; ++ping) {
+      request.set_ping_index(ping);
+      v1::ScanningSonarResult result;
+      const grpc::Status status = call([&](grpc::ClientContext* context) {
+        return connection.stub().RenderScanningSonar(context, request, &result);
+      });
+      CheckStatus("RenderScanningSonar", status);
+      line.clear();
+      (void)google::protobuf::util::MessageToJsonString(result, &line, print);
+      out << line << '\n';
+      if (!scan) {
+        scan.emplace(request.spec().sector_start_rad(), request.spec().step_angle_rad(),
+                     result.bin_count(), result.bin_size_m());
+      }
+      scan->AddPing(result.head_angle_rad(),
+                    std::span<const float>(result.echo_db().data(), result.echo_db_size()));
+    }
+    out.close();
+    if (!out) throw std::runtime_error(options.out_path + ": write failed");
+    if (!options.image_path.empty()) {
+      WriteFanPng(DrawScan(scan->View(), FanStyleOf(request.spec().signal(), options.ring_spacing_m)),
+                  options.image_path);
+    }
   } else {
     v1::MultibeamRequest request;
     FillContext(info.scene_id(), pose, options.seed, &request);
-    *request.mutable_spec() = ResolveMultibeamSpec(options.spec_path);
+    *request.mutable_spec() = ResolveMultibeamSpec(options.spec_path, preset_spec);
     v1::MultibeamResult result;
     const grpc::Status status = call([&](grpc::ClientContext* context) {
       return connection.stub().RenderMultibeam(context, request, &result);

@@ -13,6 +13,16 @@
 namespace bathyray {
 namespace {
 
+// The preset's spec when there is one (of Spec's type: the kinds were checked), else
+// the defaults.
+template <typename Spec>
+Spec BaseSpec(Spec defaults, const v1::SensorConfig* preset) {
+  if (preset == nullptr) return defaults;
+  const auto* field = v1::SensorConfig::GetDescriptor()->FindFieldByNumber(preset->spec_case());
+  defaults.CopyFrom(preset->GetReflection()->GetMessage(*preset, field));
+  return defaults;
+}
+
 template <typename Spec>
 Spec MergedOver(Spec defaults, const std::string& spec_path) {
   if (!spec_path.empty()) {
@@ -26,24 +36,41 @@ Spec MergedOver(Spec defaults, const std::string& spec_path) {
 }  // namespace
 
 void CheckRenderSensorKind(const std::string& kind) {
-  if (kind != "echo" && kind != "sss" && kind != "mbes" && kind != "camera") {
+  if (kind != "echo" && kind != "sss" && kind != "mbes" && kind != "camera" && kind != "fls" &&
+      kind != "msis" && kind != "profiler") {
     throw std::invalid_argument("--sensor '" + kind +
-                                "' is not known (known: echo, sss, mbes, camera)");
+                                "' is not known (known: echo, sss, mbes, camera, fls, msis, profiler)");
   }
 }
 
-v1::EchoSounderSpec ResolveEchoSounderSpec(const std::string& spec_path) {
-  return MergedOver(DefaultEchoSounderSpec(), spec_path);
+v1::EchoSounderSpec ResolveEchoSounderSpec(const std::string& spec_path,
+                                           const v1::SensorConfig* preset) {
+  return MergedOver(BaseSpec(DefaultEchoSounderSpec(), preset), spec_path);
 }
 
-v1::SideScanSpec ResolveSideScanSpec(const std::string& spec_path, bool truth) {
-  v1::SideScanSpec spec = MergedOver(DefaultSideScanSpec(), spec_path);
+v1::SideScanSpec ResolveSideScanSpec(const std::string& spec_path, bool truth,
+                                     const v1::SensorConfig* preset) {
+  v1::SideScanSpec spec = MergedOver(BaseSpec(DefaultSideScanSpec(), preset), spec_path);
   if (truth) spec.set_ground_truth(true);
   return spec;
 }
 
-v1::MultibeamSpec ResolveMultibeamSpec(const std::string& spec_path) {
-  return MergedOver(DefaultMultibeamSpec(), spec_path);
+v1::MultibeamSpec ResolveMultibeamSpec(const std::string& spec_path,
+                                       const v1::SensorConfig* preset) {
+  return MergedOver(BaseSpec(DefaultMultibeamSpec(), preset), spec_path);
+}
+
+v1::ImagingSonarSpec ResolveFlsSpec(const std::string& spec_path, bool truth,
+                                    const v1::SensorConfig* preset) {
+  v1::ImagingSonarSpec spec = MergedOver(BaseSpec(DefaultFlsSpec(), preset), spec_path);
+  if (truth) spec.set_truth(true);
+  return spec;
+}
+
+v1::ScanningSonarSpec ResolveScanningSonarSpec(const std::string& kind, const std::string& spec_path,
+                                               const v1::SensorConfig* preset) {
+  return MergedOver(BaseSpec(kind == "msis" ? DefaultMsisSpec() : DefaultProfilerSpec(), preset),
+                    spec_path);
 }
 
 v1::CameraSpec ResolveCameraSpec(const std::string& spec_path) {
@@ -66,6 +93,10 @@ void WriteResolvedSpec(const std::string& kind, const std::string& spec_path, bo
     spec = std::make_unique<v1::SideScanSpec>(ResolveSideScanSpec(spec_path, truth));
   } else if (kind == "mbes") {
     spec = std::make_unique<v1::MultibeamSpec>(ResolveMultibeamSpec(spec_path));
+  } else if (kind == "fls") {
+    spec = std::make_unique<v1::ImagingSonarSpec>(ResolveFlsSpec(spec_path, truth));
+  } else if (kind == "msis" || kind == "profiler") {
+    spec = std::make_unique<v1::ScanningSonarSpec>(ResolveScanningSonarSpec(kind, spec_path));
   } else {
     spec = std::make_unique<v1::CameraSpec>(ResolveCameraSpec(spec_path));
   }
