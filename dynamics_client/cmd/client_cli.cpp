@@ -253,10 +253,12 @@ int DynamicsClientMain(int argc, char** argv) {
   bool spec_truth = false;
   CLI::App* spec = app.add_subcommand(
       "spec", "write the sensor spec `render` would send (default merged with --spec)");
-  spec->add_option("--sensor", spec_sensor, "sensor kind: echo, sss, mbes, camera, fls, msis, profiler")
+  CLI::Option* spec_sensor_option = spec->add_option("--sensor", spec_sensor, "sensor kind: echo, sss, mbes, camera, fls, msis, profiler")
       ->capture_default_str();
   spec->add_option("--spec", spec_path, "sensor spec file (YAML/JSON)")->check(CLI::ExistingFile);
   spec->add_flag("--truth", spec_truth, "side-scan, fls: ground truth on");
+  std::string spec_preset;
+  spec->add_option("--preset", spec_preset, "instrument preset (dynamics_client presets) in place of the default");
   spec->add_option("--out", spec_out, "output: FILE.pb (binary protobuf) or JSON")->required();
   std::string bundle_scene, bundle_out;
   CLI::App* bundle = app.add_subcommand(
@@ -405,7 +407,13 @@ int DynamicsClientMain(int argc, char** argv) {
     }
     render_options.sensor_given = sensor_option->count() > 0;
     if (*spec) {
-      WriteResolvedSpec(spec_sensor, spec_path, spec_truth, spec_out);
+      std::optional<v1::SensorConfig> preset;
+      std::string kind = spec_sensor;
+      if (!spec_preset.empty()) {
+        preset = LoadRenderPreset(spec_preset, spec_sensor_option->count() > 0 ? spec_sensor : "");
+        kind = RenderSensorOf(*preset);
+      }
+      WriteResolvedSpec(kind, spec_path, spec_truth, spec_out, preset ? &*preset : nullptr);
       return 0;
     }
     if (*bundle) {

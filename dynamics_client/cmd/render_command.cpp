@@ -18,7 +18,6 @@
 #include "dynamics_client/output/camera_log.h"
 #include "dynamics_client/cmd/render_spec.h"
 #include "dynamics_client/output/sonar_fan_image.h"
-#include "dynamics_client/sensors/sensor_presets.h"
 #include "dynamics_client/transport/scene_calls.h"
 #include "proto/geodesy.h"
 #include "proto/number_text.h"
@@ -109,15 +108,6 @@ v1::Pose ParseGeoPoseArgument(const std::string& text, const v1::SceneInfo& info
 
 namespace {
 
-// The render command's --sensor spelling of each preset kind.
-std::string SensorOptionOf(const std::string& kind) {
-  if (kind == "echo_sounder") return "echo";
-  if (kind == "side_scan") return "sss";
-  if (kind == "multibeam") return "mbes";
-  if (kind == "fls" || kind == "msis" || kind == "profiler" || kind == "camera") return kind;
-  return {};
-}
-
 void WriteJson(const google::protobuf::Message& result, const std::string& path) {
   google::protobuf::util::JsonPrintOptions print;
   print.preserve_proto_field_names = true;
@@ -154,18 +144,8 @@ void RunRenderCommand(const RenderCommandOptions& given, RenderConnection& conne
   RenderCommandOptions options = given;
   std::optional<v1::SensorConfig> preset;
   if (!options.preset.empty()) {
-    preset = LoadPreset(options.preset);
-    const std::string sensor = SensorOptionOf(SensorKindName(*preset));
-    if (sensor.empty()) {
-      throw std::invalid_argument("--preset " + options.preset + " is a " + SensorKindName(*preset) +
-                                  ", which the client samples itself; `render` renders only "
-                                  "echo, sss, mbes, fls, msis and profiler presets");
-    }
-    if (options.sensor_given && options.sensor != sensor) {
-      throw std::invalid_argument("--preset " + options.preset + " is a " + sensor +
-                                  " but --sensor is " + options.sensor);
-    }
-    options.sensor = sensor;
+    preset = LoadRenderPreset(options.preset, options.sensor_given ? options.sensor : "");
+    options.sensor = RenderSensorOf(*preset);
   }
   const v1::SensorConfig* const preset_spec = preset ? &*preset : nullptr;
   const bool imaging = options.sensor == "fls" || options.sensor == "msis" || options.sensor == "profiler";

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "dynamics_client/sensors/default_specs.h"
+#include "dynamics_client/sensors/sensor_presets.h"
 #include "proto/message_file.h"
 
 namespace bathyray {
@@ -83,20 +84,43 @@ v1::CameraSpec ResolveCameraSpec(const std::string& spec_path) {
   return MergedOver(defaults, spec_path);
 }
 
+std::string RenderSensorOf(const v1::SensorConfig& preset) {
+  const std::string kind = SensorKindName(preset);
+  if (kind == "echo_sounder") return "echo";
+  if (kind == "side_scan") return "sss";
+  if (kind == "multibeam") return "mbes";
+  if (kind == "fls" || kind == "msis" || kind == "profiler" || kind == "camera") return kind;
+  return {};
+}
+
+v1::SensorConfig LoadRenderPreset(const std::string& name, const std::string& sensor) {
+  v1::SensorConfig preset = LoadPreset(name);
+  const std::string kind = RenderSensorOf(preset);
+  if (kind.empty()) {
+    throw std::invalid_argument("--preset " + name + " is a " + SensorKindName(preset) +
+                                ", which the client samples itself; `render` renders only "
+                                "echo, sss, mbes, fls, msis and profiler presets");
+  }
+  if (!sensor.empty() && sensor != kind) {
+    throw std::invalid_argument("--preset " + name + " is a " + kind + " but --sensor is " + sensor);
+  }
+  return preset;
+}
+
 void WriteResolvedSpec(const std::string& kind, const std::string& spec_path, bool truth,
-                       const std::string& out_path) {
+                       const std::string& out_path, const v1::SensorConfig* preset) {
   CheckRenderSensorKind(kind);
   std::unique_ptr<google::protobuf::Message> spec;
   if (kind == "echo") {
-    spec = std::make_unique<v1::EchoSounderSpec>(ResolveEchoSounderSpec(spec_path));
+    spec = std::make_unique<v1::EchoSounderSpec>(ResolveEchoSounderSpec(spec_path, preset));
   } else if (kind == "sss") {
-    spec = std::make_unique<v1::SideScanSpec>(ResolveSideScanSpec(spec_path, truth));
+    spec = std::make_unique<v1::SideScanSpec>(ResolveSideScanSpec(spec_path, truth, preset));
   } else if (kind == "mbes") {
-    spec = std::make_unique<v1::MultibeamSpec>(ResolveMultibeamSpec(spec_path));
+    spec = std::make_unique<v1::MultibeamSpec>(ResolveMultibeamSpec(spec_path, preset));
   } else if (kind == "fls") {
-    spec = std::make_unique<v1::ImagingSonarSpec>(ResolveFlsSpec(spec_path, truth));
+    spec = std::make_unique<v1::ImagingSonarSpec>(ResolveFlsSpec(spec_path, truth, preset));
   } else if (kind == "msis" || kind == "profiler") {
-    spec = std::make_unique<v1::ScanningSonarSpec>(ResolveScanningSonarSpec(kind, spec_path));
+    spec = std::make_unique<v1::ScanningSonarSpec>(ResolveScanningSonarSpec(kind, spec_path, preset));
   } else {
     spec = std::make_unique<v1::CameraSpec>(ResolveCameraSpec(spec_path));
   }

@@ -39,10 +39,18 @@ v1::ScanningSonarSpec ResolveScanningSonarSpec(const std::string& kind, const st
 // Lamps listed in the file replace the default pair instead of adding to it.
 v1::CameraSpec ResolveCameraSpec(const std::string& spec_path);
 
-// `dynamics_client spec`: the resolved spec of that kind, serialized (binary protobuf) when
-// out_path ends in .pb or .binpb, else as JSON (proto field names). Throws like the above,
-// std::runtime_error when out_path cannot be written.
+// A preset (presets/NAME.yaml) that `render` and `spec` can use: throws
+// std::invalid_argument naming --preset for a kind the client samples itself (IMU, DVL, ...)
+// or, when sensor is not empty, for a preset of another kind than --sensor.
+v1::SensorConfig LoadRenderPreset(const std::string& name, const std::string& sensor);
+// The --sensor word of a renderable preset's kind (echo, sss, mbes, fls, msis, profiler).
+std::string RenderSensorOf(const v1::SensorConfig& preset);
+
+// `dynamics_client spec`: the resolved spec of that kind (a preset's spec in place of the
+// default when preset is set), serialized (binary protobuf) when out_path ends in .pb or
+// .binpb, else as JSON (proto field names). Throws like the above, std::runtime_error
+// when out_path cannot be written.
 void WriteResolvedSpec(const std::string& kind, const std::string& spec_path, bool truth,
-                       const std::string& out_path);
+                       const std::string& out_path, const v1::SensorConfig* preset = nullptr);
 
 }  // namespace bathyray

@@ -16,12 +16,14 @@ from bathyray.errors import BathyrayError
 from bathyray.local_server import LocalServer, local_server
 from bathyray.pose import matrix_from_pose, pose_from_matrix, pose_from_ned
 from bathyray.results import (MULTIBEAM_BEAM_DTYPE, CameraFrame, EchoSounderFrame,
-                              MultibeamFrame, SideScanFrame, SideScanTruth)
+                              ImagingSonarFrame, MultibeamFrame, ScanningSonarFrame,
+                              SideScanFrame, SideScanTruth)
 from bathyray.scene import Scene
 from bathyray.specs import resolve_spec
 
 __all__ = [
-    "BathyrayError", "CameraFrame", "EchoSounderFrame", "Env", "FrameRequest", "LocalServer",
+    "BathyrayError", "CameraFrame", "EchoSounderFrame", "Env", "FrameRequest",
+    "ImagingSonarFrame", "LocalServer", "ScanningSonarFrame",
     "MULTIBEAM_BEAM_DTYPE", "MultibeamFrame", "RenderClient", "Scene", "SideScanFrame",
     "SideScanTruth", "TlsOptions", "local_server", "matrix_from_pose", "pose_from_matrix",
     "pose_from_ned", "resolve_spec",

@@ -15,11 +15,13 @@ import numpy as np
 
 from bathyray.errors import BathyrayError
 from bathyray.pose import PoseNed, to_pose
-from bathyray.results import (CameraFrame, EchoSounderFrame, MultibeamFrame, SideScanFrame,
+from bathyray.results import (CameraFrame, EchoSounderFrame, ImagingSonarFrame, MultibeamFrame,
+                              ScanningSonarFrame, SideScanFrame,
                               frame_from_result)
 from bathyray.scene import Scene, read_scene
 from bathyray.specs import SpecInput, resolve_spec
-from bathyray.v1 import (camera_pb2, echo_sounder_pb2, multibeam_pb2, render_service_pb2,
+from bathyray.v1 import (camera_pb2, echo_sounder_pb2, imaging_sonar_pb2, multibeam_pb2,
+                         render_service_pb2,
                          render_service_pb2_grpc, side_scan_pb2)
 
 _SERVICE_CONFIG_PATH = os.path.join(os.path.dirname(__file__), "render_service_config.json")
@@ -130,7 +132,9 @@ class RenderClient:
             for name, request in (("RenderEchoSounder", echo_sounder_pb2.EchoSounderRequest),
                                   ("RenderSideScan", side_scan_pb2.SideScanRequest),
                                   ("RenderMultibeam", multibeam_pb2.MultibeamRequest),
-                                  ("RenderCamera", camera_pb2.CameraRequest))}
+                                  ("RenderCamera", camera_pb2.CameraRequest),
+                                  ("RenderFls", imaging_sonar_pb2.ImagingSonarRequest),
+                                  ("RenderScanningSonar", imaging_sonar_pb2.ScanningSonarRequest))}
         self._raw_stream = self._channel.stream_stream(
             "/bathyray.v1.RenderService/RenderStream",
             request_serializer=render_service_pb2.RenderRequest.SerializeToString,
@@ -185,11 +189,13 @@ class RenderClient:
     def request(self, sensor: str, scene: Union[Scene, str], pose_ned: Optional[PoseNed] = None,
                 *, X_WB: Optional[np.ndarray] = None, spec: SpecInput = None, seed: int = 0,
                 t_s: float = 0.0, truth: bool = False, depth: bool = False,
-                mask: bool = False) -> FrameRequest:
-        """One frame request of sensor "echo_sounder", "side_scan", "multibeam" or
-        "camera" (for render_many). truth: side-scan ground truth; depth, mask: camera."""
+                mask: bool = False, preset: str = "", ping_index: int = 0) -> FrameRequest:
+        """One frame request of sensor "echo_sounder", "side_scan", "multibeam", "camera",
+        "fls", "msis" or "profiler" (for render_many). truth: side-scan and FLS ground
+        truth; depth, mask: camera; ping_index: MSIS/profiler ping (sets the head angle);
+        preset: an instrument preset the spec is merged over."""
         scene = self._scene(scene)
-        resolved = resolve_spec(sensor, spec, truth=truth)
+        resolved = resolve_spec(sensor, spec, truth=truth, preset=preset)
         if sensor == "camera":
             resolved.encoding = camera_pb2.IMAGE_ENCODING_RAW
             if depth:
@@ -197,7 +203,9 @@ class RenderClient:
             if mask:
                 resolved.want_mask = True
         message = render_service_pb2.RenderRequest()
-        body = getattr(message, sensor)
+        body = getattr(message, self._FIELD.get(sensor, sensor))
+        if sensor in ("msis", "profiler"):
+            body.ping_index = ping_index
         body.context.scene_id = scene.scene_id
         body.context.vehicle_pose_ned.CopyFrom(to_pose(pose_ned, X_WB))
         body.context.seed = seed
@@ -221,16 +229,36 @@ class RenderClient:
         """One camera frame (RenderCamera), RAW RGB; depth=True, mask=True add those."""
         return self._render(self.request("camera", scene, pose_ned, **kwargs))
 
+    def fls(self, scene, pose_ned=None, **kwargs) -> ImagingSonarFrame:
+        """One forward-looking imaging sonar frame (RenderFls); truth=True adds truth."""
+        return self._render(self.request("fls", scene, pose_ned, **kwargs))
+
+    def msis(self, scene, pose_ned=None, **kwargs) -> ScanningSonarFrame:
+        """One mechanically scanned imaging sonar ping (RenderScanningSonar); ping_index=k."""
+        return self._render(self.request("msis", scene, pose_ned, **kwargs))
+
+    def profiler(self, scene, pose_ned=None, **kwargs) -> ScanningSonarFrame:
+        """One profiling sonar ping (RenderScanningSonar); ping_index=k."""
+        return self._render(self.request("profiler", scene, pose_ned, **kwargs))
+
+    # RenderRequest's oneof field of each sensor (MSIS and profiler share one).
+    _FIELD = {"msis": "scanning_sonar", "profiler": "scanning_sonar"}
+
     _UNARY = {"echo_sounder": ("RenderEchoSounder", EchoSounderFrame,
                                echo_sounder_pb2.EchoSounderResult),
               "side_scan": ("RenderSideScan", SideScanFrame, side_scan_pb2.SideScanResult),
               "multibeam": ("RenderMultibeam", MultibeamFrame, multibeam_pb2.MultibeamResult),
-              "camera": ("RenderCamera", CameraFrame, camera_pb2.CameraResult)}
+              "camera": ("RenderCamera", CameraFrame, camera_pb2.CameraResult),
+              "fls": ("RenderFls", ImagingSonarFrame, imaging_sonar_pb2.ImagingSonarResult),
+              "msis": ("RenderScanningSonar", ScanningSonarFrame,
+                       imaging_sonar_pb2.ScanningSonarResult),
+              "profiler": ("RenderScanningSonar", ScanningSonarFrame,
+                           imaging_sonar_pb2.ScanningSonarResult)}
 
     def _render(self, request: FrameRequest):
         rpc_name, frame_class, result_class = self._UNARY[request.sensor]
         rpc = self._raw_calls[rpc_name]
-        body = getattr(request.message, request.sensor)
+        body = getattr(request.message, self._FIELD.get(request.sensor, request.sensor))
         # round_robin may send the frame to a server without the scene (NOT_FOUND): load
         # it there and ask again; 2 x servers + 1 attempts reach one that holds it.
         attempts = 2 * self._server_count + 1

@@ -15,7 +15,8 @@ import numpy as np
 
 from bathyray import wire
 from bathyray.pose import matrix_from_pose
-from bathyray.v1 import camera_pb2, echo_sounder_pb2, multibeam_pb2, side_scan_pb2
+from bathyray.v1 import (camera_pb2, echo_sounder_pb2, imaging_sonar_pb2, multibeam_pb2,
+                         side_scan_pb2)
 
 
 # The serialized result message a frame was parsed from, when the caller has it:
@@ -205,8 +206,60 @@ class CameraFrame:
         return cls(m.t_s, rgb, depth, mask, matrix_from_pose(m.camera_pose_ned), m)
 
 
+@dataclass
+class ImagingSonarFrame:
+    """One forward-looking imaging sonar frame: beams x range bins, row-major by beam."""
+    t_s: float
+    bearings_rad: np.ndarray       # float64 (beams,), about the sensor's z axis, + to starboard
+    bin_size_m: float              # bin k covers [k, k+1) * bin_size_m of range
+    image_db: np.ndarray           # float32 (beams, bins), dB after TVG and gain
+    truth_object_id: Optional[np.ndarray]      # uint32 (beams, bins) with truth; 0 seabed
+    truth_elevation_rad: Optional[np.ndarray]  # float32 (beams, bins): mean elevation of the echoes
+    X_WS: np.ndarray
+    rays_traced: int
+    message: imaging_sonar_pb2.ImagingSonarResult = field(repr=False)
+
+    @classmethod
+    def from_message(cls, m: imaging_sonar_pb2.ImagingSonarResult,
+                     raw: Wire = None) -> "ImagingSonarFrame":
+        packed = _Packed(m, raw)
+        beams = len(m.bearings_rad)
+        shape = (beams, m.bin_count)
+        image = packed.floats("image_db", 5).reshape(shape) if beams else np.zeros((0, 0), np.float32)
+        has_truth = m.HasField("truth") and len(m.truth.object_id) > 0
+        ids = _array(m.truth.object_id, np.uint32).reshape(shape) if has_truth else None
+        elevation = _array(m.truth.elevation_rad, np.float32).reshape(shape) if has_truth else None
+        return cls(m.t_s, packed.floats("bearings_rad", 2, "<f8"), m.bin_size_m, image, ids,
+                   elevation, matrix_from_pose(m.sensor_pose_ned), m.rays_traced, m)
+
+
+@dataclass
+class ScanningSonarFrame:
+    """One ping of a mechanically scanned head (MSIS or profiler)."""
+    t_s: float
+    ping_index: int
+    head_angle_rad: float          # the head's angle at this ping
+    bin_size_m: float
+    echo_db: np.ndarray            # float32 (bins,)
+    detected: bool                 # the profiler's first return, when one stood out
+    first_return_range_m: float
+    first_return_ned_m: np.ndarray  # (3,) NED m; empty without a detection
+    X_WS: np.ndarray
+    rays_traced: int
+    message: imaging_sonar_pb2.ScanningSonarResult = field(repr=False)
+
+    @classmethod
+    def from_message(cls, m: imaging_sonar_pb2.ScanningSonarResult,
+                     raw: Wire = None) -> "ScanningSonarFrame":
+        packed = _Packed(m, raw)
+        return cls(m.t_s, m.ping_index, m.head_angle_rad, m.bin_size_m, packed.floats("echo_db", 6),
+                   m.detected, m.first_return_range_m, packed.floats("first_return_ned_m", 9, "<f8"),
+                   matrix_from_pose(m.sensor_pose_ned), m.rays_traced, m)
+
+
 _FRAMES = {"echo_sounder": (EchoSounderFrame, 4), "side_scan": (SideScanFrame, 5),
-           "multibeam": (MultibeamFrame, 6), "camera": (CameraFrame, 7)}
+           "multibeam": (MultibeamFrame, 6), "camera": (CameraFrame, 7),
+           "fls": (ImagingSonarFrame, 10), "scanning_sonar": (ScanningSonarFrame, 11)}
 
 
 def frame_from_result(result, raw: Optional[bytes] = None) -> object:
