@@ -45,8 +45,10 @@ endfunction()
 bathyray_add_test_binary(proto_tests proto bathyray::proto)
 bathyray_add_test_binary(render_server_tests render_server bathyray::render_server
   CGAL::CGAL opencv_core opencv_imgcodecs PkgConfig::GDAL bathyray_grpc_std_stubs OpenSSL::SSL OpenSSL::Crypto)
+# GDAL: tests write synthetic GeoTIFF scenes (render_server/scene/synthetic_raster.h).
 bathyray_add_test_binary(dynamics_client_tests dynamics_client bathyray::dynamics_client
-  bathyray::render_server opencv_core opencv_imgcodecs opencv_imgproc OpenSSL::SSL OpenSSL::Crypto)
+  bathyray::render_server opencv_core opencv_imgcodecs opencv_imgproc OpenSSL::SSL OpenSSL::Crypto
+  PkgConfig::GDAL)
 
 # The embedded service module and the sibling tools the client tests reach.
 add_dependencies(dynamics_client_tests bathyray_render_service dynamics_client-import

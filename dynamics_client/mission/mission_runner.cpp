@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "dynamics_client/control/control_hook.h"
@@ -12,6 +13,8 @@
 #include "dynamics_client/mission/run_clock.h"
 #include "dynamics_client/mission/vehicle_runner.h"
 #include "dynamics_client/transport/frame_stream.h"
+#include "dynamics_client/transport/scene_calls.h"
+#include "proto/geodesy.h"
 #include "proto/number_text.h"
 #include "proto/scene_upload.h"
 
@@ -49,12 +52,32 @@ FrameStreamOptions MakeStreamOptions(const RunSetup& setup, const Pacer& pacer,
   return options;
 }
 
+// W of the run's scene when it is georeferenced, as the server reads it (only the
+// server knows a raster's CRS and the default geo_origin): for a terrain GDAL reads, the
+// bundle is uploaded once before the run (the lanes then find the scene loaded) and the
+// frame is built from SceneInfo's geo_origin. Other scenes ask the server nothing, so
+// their runs stay as they were.
+std::optional<LocalTangentFrame> SceneGeoFrame(const RunSetup& setup, const SceneBundle& scene,
+                                               RenderConnection& connection) {
+  if (!ReadsTerrainWithGdal(setup.scene.terrain())) return std::nullopt;
+  v1::SceneInfo info;
+  const grpc::Status status = UploadSceneBundle(connection, scene.chunks, &info);
+  if (!status.ok()) {
+    throw std::runtime_error("scene " + setup.scenario.scene_file() + ": UploadScene failed (" +
+                             std::to_string(static_cast<int>(status.error_code())) + "): " +
+                             status.error_message());
+  }
+  if (info.crs_wkt().empty() || !info.has_geo_origin()) return std::nullopt;
+  return LocalTangentFrame(info.geo_origin());
+}
+
 Fleet MakeFleet(const RunSetup& setup, const EnvironmentModel& environment,
-                const std::string& out_dir, const RunOptions& options) {
+                const std::string& out_dir, const RunOptions& options,
+                const LocalTangentFrame* geo_frame) {
   Fleet vehicles;
   for (size_t i = 0; i < setup.vehicles.size(); ++i) {
     vehicles.push_back(std::make_unique<VehicleRunner>(setup.vehicles[i], i, setup.scenario,
-                                                       environment, out_dir, options));
+                                                       environment, out_dir, options, geo_frame));
   }
   return vehicles;
 }
@@ -199,6 +222,7 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
   const std::shared_ptr<const SceneBundle> scene = MakeSceneBundle(setup);
   summary.scene_id = scene->scene_id;
   connection.WaitUntilReachable(std::chrono::milliseconds(5000));
+  const std::optional<LocalTangentFrame> geo_frame = SceneGeoFrame(setup, *scene, connection);
 
   const RunClock clock = MakeRunClock(scenario);
   summary.duration_s = clock.duration_s;
@@ -206,7 +230,8 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
 
   std::filesystem::create_directories(out_dir);
   const EnvironmentModel environment = MakeEnvironmentModel(scenario.environment());
-  const Fleet vehicles = MakeFleet(setup, environment, out_dir, options);
+  const Fleet vehicles =
+      MakeFleet(setup, environment, out_dir, options, geo_frame ? &*geo_frame : nullptr);
   StartControl(options, scenario, clock, vehicles);
   FaultSchedule faults(scenario.faults(), FaultTargets(setup));
 

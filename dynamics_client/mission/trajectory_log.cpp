@@ -1,15 +1,17 @@
 #include "dynamics_client/mission/trajectory_log.h"
 
+#include <span>
 #include <string_view>
 
 #include "dynamics_client/dynamics/vehicle_plant.h"
 #include "dynamics_client/guidance/mission_controller.h"
 #include "proto/frames.h"
+#include "proto/geodesy.h"
 
 namespace bathyray {
 namespace {
 
-std::string TrajectoryHeader(const VehiclePlant& plant, bool has_mission) {
+std::string TrajectoryHeader(const VehiclePlant& plant, bool has_mission, bool georeferenced) {
   std::string header = kTrajectoryCsvHeader;
   for (const std::string& column : plant.actuator_column_names()) {
     header.push_back(',');
@@ -21,14 +23,16 @@ std::string TrajectoryHeader(const VehiclePlant& plant, bool has_mission) {
       header.append(column);
     }
   }
+  if (georeferenced) header.append(",lat_deg,lon_deg");
   return header;
 }
 
 }  // namespace
 
 TrajectoryLog::TrajectoryLog(const std::string& path, const VehiclePlant& plant,
-                             bool has_mission)
-    : csv_(path, TrajectoryHeader(plant, has_mission)) {}
+                             bool has_mission, const LocalTangentFrame* geo_frame)
+    : csv_(path, TrajectoryHeader(plant, has_mission, geo_frame != nullptr)),
+      geo_frame_(geo_frame) {}
 
 void TrajectoryLog::WriteRow(double t_s, const VehiclePlant& plant,
                              const MissionController* mission) {
@@ -42,6 +46,11 @@ void TrajectoryLog::WriteRow(double t_s, const VehiclePlant& plant,
   for (double value : actuator_values_) csv_.Add(value);
   if (mission != nullptr) {
     for (double value : MissionStatusColumnValues(mission->status())) csv_.Add(value);
+  }
+  if (geo_frame_ != nullptr) {
+    Eigen::Vector3d lat_lon_height = state.p_WB_W_m;
+    geo_frame_->GeodeticFromNed(std::span<Eigen::Vector3d>(&lat_lon_height, 1));
+    csv_.Add(lat_lon_height.x()).Add(lat_lon_height.y());
   }
   csv_.EndRow();
 }

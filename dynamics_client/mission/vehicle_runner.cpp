@@ -9,7 +9,8 @@ namespace bathyray {
 
 VehicleRunner::VehicleRunner(const VehicleSetup& setup, size_t index,
                              const v1::Scenario& scenario, const EnvironmentModel& environment,
-                             const std::string& out_dir, const RunOptions& options)
+                             const std::string& out_dir, const RunOptions& options,
+                             const LocalTangentFrame* geo_frame)
     : setup_(setup),
       index_(index),
       stepper_(setup, environment, VehicleSeed(scenario.seed(), index),
@@ -19,7 +20,8 @@ VehicleRunner::VehicleRunner(const VehicleSetup& setup, size_t index,
   const std::filesystem::path dir = std::filesystem::path(out_dir) / setup.out_subdir;
   std::filesystem::create_directories(dir / "sensors");
   trajectory_ = std::make_unique<TrajectoryLog>((dir / "trajectory.csv").string(),
-                                                stepper_.plant(), stepper_.mission() != nullptr);
+                                                stepper_.plant(), stepper_.mission() != nullptr,
+                                                geo_frame);
   for (size_t j = 0; j < setup.sensors.size(); ++j) {
     const v1::SensorConfig& config = setup.sensors[j];
     const std::string base = (dir / "sensors" / config.name()).string();

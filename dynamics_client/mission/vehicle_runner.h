@@ -33,11 +33,13 @@ namespace bathyray {
 class VehicleRunner {
  public:
   // Vehicle `index` of the run: creates its folders and opens its logs. The first
-  // vehicle is driven by options.control. Throws std::runtime_error when a log cannot
-  // be opened, std::invalid_argument for a sensor spec that is not valid.
+  // vehicle is driven by options.control. geo_frame: the W of a georeferenced scene
+  // (trajectory.csv's lat_deg,lon_deg), null for a scene in local metres; it must
+  // outlive the runner. Throws std::runtime_error when a log cannot be opened,
+  // std::invalid_argument for a sensor spec that is not valid.
   VehicleRunner(const VehicleSetup& setup, size_t index, const v1::Scenario& scenario,
                 const EnvironmentModel& environment, const std::string& out_dir,
-                const RunOptions& options);
+                const RunOptions& options, const LocalTangentFrame* geo_frame = nullptr);
   VehicleRunner(const VehicleRunner&) = delete;
   VehicleRunner& operator=(const VehicleRunner&) = delete;
 

@@ -5,11 +5,19 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <sstream>
 
+#include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/sensors/default_specs.h"
+#include "dynamics_client/transport/scene_calls.h"
+#include "proto/frames.h"
+#include "proto/geodesy.h"
 #include "proto/message_file.h"
+#include "proto/number_text.h"
 #include "proto/proto_conversions.h"
+#include "proto/scene_upload.h"
+#include "tests/render_server/scene/synthetic_raster.h"
 
 namespace bathyray {
 namespace {
@@ -364,6 +372,70 @@ TEST(MissionRunnerVehiclesTest, TwoVehiclesFlyTheirOwnCommandsIntoTheirOwnFolder
   const auto right_echo = ReadCsv(out + "/vehicles/right/sensors/downward.csv");
   ASSERT_GT(right_echo.size(), 1u);
   EXPECT_NEAR(std::stod(right_echo[1][4]), 30.0 - 8.0 - 0.175, 0.1);
+}
+
+// URIS surging for 2 s, trajectory at 10 Hz, over scene.
+RunSetup ShortSurgeOver(const v1::SceneDescription& scene) {
+  RunSetup setup = MakeOpenLoopRun(kSource + "/dynamics_client/vehicles/uris.yaml", 2.0,
+                                   {{"motor0", 1000}, {"motor1", 1000}},
+                                   kSource + "/terrains/flat_30m.asc");
+  setup.scene = scene;
+  setup.scenario.set_trajectory_rate_hz(10.0);
+  setup.vehicles[0].initial_pose_ned = MakePoseProto({-50.0, 10.0, 5.0}, RollPitchYaw{});
+  return setup;
+}
+
+TEST(MissionRunnerGeoTest, TrajectoryOfAGeoreferencedSceneEndsWithLatLonOfEachRowsPosition) {
+  // A flat seabed 30 m deep, 300 m x 300 m in UTM zone 31N (43.3 N 5.35 E).
+  const v1::SceneDescription scene = scene_test::SceneOfRaster("plane.tif", scene_test::UtmPlane(60, -30.0, 0.0, 0.0));
+  const std::string out = ::testing::TempDir() + "mission_runner_geo";
+  std::filesystem::remove_all(out);
+  auto connection = RenderConnection::Open("");
+  const RunSummary summary = RunMission(ShortSurgeOver(scene), *connection, out);
+  EXPECT_EQ(summary.frames_failed, 0u);
+
+  // The frame the server placed the terrain in (its default geo_origin).
+  v1::SceneInfo info;
+  ASSERT_TRUE(UploadSceneBundle(*connection, ChunkSceneBundle(scene, ComputeSceneId(scene)), &info).ok());
+  ASSERT_TRUE(info.has_geo_origin());
+  const LocalTangentFrame frame(info.geo_origin());
+
+  const auto trajectory = ReadCsv(out + "/trajectory.csv");
+  ASSERT_EQ(trajectory.size(), 22u);  // header + 0, 0.1, ..., 2 s
+  const std::vector<std::string>& header = trajectory[0];
+  ASSERT_EQ(header.size(), 13u + kUrisActuatorColumns + 2u);
+  EXPECT_EQ(header[header.size() - 2], "lat_deg");
+  EXPECT_EQ(header[header.size() - 1], "lon_deg");
+  const CrsToWgs84 utm("EPSG:32631");
+  for (size_t i = 1; i < trajectory.size(); ++i) {
+    const std::vector<std::string>& row = trajectory[i];
+    ASSERT_EQ(row.size(), header.size()) << "row " << i;
+    Eigen::Vector3d p(std::stod(row[1]), std::stod(row[2]), std::stod(row[3]));
+    frame.GeodeticFromNed(std::span<Eigen::Vector3d>(&p, 1));
+    EXPECT_EQ(row[row.size() - 2], ExactNumber(p.x())) << "row " << i;
+    EXPECT_EQ(row[row.size() - 1], ExactNumber(p.y())) << "row " << i;
+    // And on the raster, about 50 m south and 10 m east of its centre (690150 E,
+    // 4796850 N) at t = 0, surging north; UTM's grid north is 1.6 deg off true north
+    // here, hence metres of slack.
+    utm.Invert(std::span<Eigen::Vector3d>(&p, 1));
+    EXPECT_NEAR(p.x(), 690150.0 + 10.0, 3.0) << "row " << i;
+    EXPECT_GT(p.y(), 4796850.0 - 50.0 - 3.0) << "row " << i;
+    EXPECT_LT(p.y(), 4796850.0 - 40.0) << "row " << i;
+  }
+  EXPECT_NEAR(std::stod(trajectory[1][trajectory[1].size() - 2]), 43.3, 0.05);
+  EXPECT_NEAR(std::stod(trajectory[1][trajectory[1].size() - 1]), 5.35, 0.05);
+}
+
+TEST(MissionRunnerGeoTest, TrajectoryOfTheSampleBayHasNoLatLon) {
+  const std::string out = ::testing::TempDir() + "mission_runner_bay";
+  std::filesystem::remove_all(out);
+  auto connection = RenderConnection::Open("");
+  RunMission(ShortSurgeOver(LoadSceneFile(kSource + "/terrains/sample_bay.asc")), *connection, out);
+  const auto trajectory = ReadCsv(out + "/trajectory.csv");
+  ASSERT_EQ(trajectory.size(), 22u);
+  EXPECT_EQ(trajectory[0].size(), 13u + kUrisActuatorColumns);
+  EXPECT_EQ(trajectory[0].back(), "submerged_fraction");  // the last actuator column
+  EXPECT_EQ(trajectory[1].size(), trajectory[0].size());
 }
 
 }  // namespace

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <numbers>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -11,7 +14,9 @@
 #include "dynamics_client/dynamics/vehicle_plant.h"
 #include "dynamics_client/environment/environment_model.h"
 #include "dynamics_client/guidance/mission_controller.h"
+#include "proto/geodesy.h"
 #include "proto/message_file.h"
+#include "proto/number_text.h"
 
 namespace bathyray {
 namespace {
@@ -117,6 +122,36 @@ TEST(TrajectoryLogTest, WithoutAMissionNoMissionColumns) {
   EXPECT_EQ(Cells(lines[0]).size(), 13 + plant.actuator_column_names().size());
   EXPECT_EQ(Cells(lines[1]).size(), Cells(lines[0]).size());
   EXPECT_EQ(Cells(lines[1])[0], "0.5");
+}
+
+TEST(TrajectoryLogTest, AGeoreferencedSceneEndsEachRowWithTheLatLonOfItsPosition) {
+  const Uris uris;
+  const VehiclePlant plant = uris.MakePlant(5.0);  // at north 10, east 20, depth 5
+  v1::GeoPoint origin;
+  origin.set_lat_deg(43.3);
+  origin.set_lon_deg(5.35);
+  const LocalTangentFrame frame(origin);
+  const std::string path = ::testing::TempDir() + "trajectory_log_geo.csv";
+  TrajectoryLog log(path, plant, /*has_mission=*/false, &frame);
+  log.WriteRow(0.0, plant, nullptr);
+  log.Close();
+  const std::vector<std::string> lines = Lines(path);
+  ASSERT_EQ(lines.size(), 2u);
+  const std::vector<std::string> header = Cells(lines[0]);
+  ASSERT_EQ(header.size(), 13 + plant.actuator_column_names().size() + 2);
+  EXPECT_EQ(header[header.size() - 2], "lat_deg");
+  EXPECT_EQ(header[header.size() - 1], "lon_deg");
+  EXPECT_EQ(header[header.size() - 3], plant.actuator_column_names().back());
+  const std::vector<std::string> row = Cells(lines[1]);
+  ASSERT_EQ(row.size(), header.size());
+  Eigen::Vector3d p(10.0, 20.0, 5.0);
+  frame.GeodeticFromNed(std::span<Eigen::Vector3d>(&p, 1));
+  EXPECT_EQ(row[row.size() - 2], ExactNumber(p.x()));
+  EXPECT_EQ(row[row.size() - 1], ExactNumber(p.y()));
+  // 10 m north and 20 m east of the origin: 9.0e-5 deg of latitude, 2.5e-4 of longitude.
+  EXPECT_NEAR(std::stod(row[row.size() - 2]), 43.3 + 10.0 / 111100.0, 2e-6);
+  EXPECT_NEAR(std::stod(row[row.size() - 1]), 5.35 + 20.0 / (111400.0 * std::cos(43.3 * std::numbers::pi / 180.0)),
+              2e-6);
 }
 
 }  // namespace
