@@ -216,10 +216,10 @@ class SideScanSampleLog : public SensorLog {
       ping.ping_number = static_cast<uint32_t>(i + 1);
       ping.unix_time_s = kDatasetEpochUnixS + 3600.0 * context_.sample_index + record.t_s;
       const Eigen::Vector3d p = ToEigen(record.X_WB.position_m());
-      ping.easting_m = p.y();
-      ping.northing_m = p.x();
-      ping.ship_easting_m = p.y();
-      ping.ship_northing_m = p.x();
+      ping.sensor_x = p.y();
+      ping.sensor_y = p.x();
+      ping.ship_x = p.y();
+      ping.ship_y = p.x();
       const RollPitchYaw rpy = RollPitchYawFromQuaternion(ToEigen(record.X_WB.orientation()));
       double heading_deg = rpy.yaw_rad * 180.0 / pi;
       if (heading_deg < 0.0) heading_deg += 360.0;

@@ -56,6 +56,19 @@ class Parser {
     }
   }
 
+  // NavUnits 3: the X/Ycoordinate pair at these offsets is a longitude and a latitude.
+  void ExpectLonLat(std::size_t x_offset, std::size_t y_offset, const std::string& field) const {
+    const double lon_deg = GetF64(At(x_offset)), lat_deg = GetF64(At(y_offset));
+    if (!(std::abs(lon_deg) <= 180.0)) {
+      Fail(x_offset, field + "Xcoordinate",
+           "NavUnits 3: expected a longitude in [-180, 180], found " + std::to_string(lon_deg));
+    }
+    if (!(std::abs(lat_deg) <= 90.0)) {
+      Fail(y_offset, field + "Ycoordinate",
+           "NavUnits 3: expected a latitude in [-90, 90], found " + std::to_string(lat_deg));
+    }
+  }
+
   void ExpectZero(std::size_t offset, std::size_t len, const std::string& field) const {
     for (std::size_t i = 0; i < len; ++i) {
       if (bytes_[offset + i] != 0) {
@@ -111,7 +124,14 @@ class Parser {
     ExpectU(file::SonarType, 2, 0, f + "SonarType");
     info.note = Text(file::NoteString, file::NoteStringLen, f + "NoteString");
     out.this_file_name = Text(file::ThisFileName, file::ThisFileNameLen, f + "ThisFileName");
-    ExpectU(file::NavUnits, 2, 0, f + "NavUnits (0 = metres)");
+    const uint16_t nav_units = GetU16(At(file::NavUnits));
+    if (nav_units != static_cast<uint16_t>(XtfNavUnits::kMetres) &&
+        nav_units != static_cast<uint16_t>(XtfNavUnits::kLatLonDegrees)) {
+      Fail(file::NavUnits, f + "NavUnits",
+           "expected 0 (metres) or 3 (lat/lon degrees), found " + std::to_string(nav_units));
+    }
+    info.nav_units = static_cast<XtfNavUnits>(nav_units);
+    nav_units_ = info.nav_units;
     ExpectU(file::NumberOfSonarChannels, 2, 2, f + "NumberOfSonarChannels");
     ExpectU(file::NumberOfBathymetryChannels, 2, 0, f + "NumberOfBathymetryChannels");
     ExpectU(file::NumberOfSnippetChannels, 1, 0, f + "NumberOfSnippetChannels");
@@ -228,8 +248,8 @@ class Parser {
     }
     ping_out.sound_velocity_mps = c;
     ExpectZero(r + ping::MagX, ping::ShipYcoordinate - ping::MagX, p + "MagX..ShipGyro");
-    ping_out.ship_northing_m = FiniteF64(r + ping::ShipYcoordinate, p + "ShipYcoordinate");
-    ping_out.ship_easting_m = FiniteF64(r + ping::ShipXcoordinate, p + "ShipXcoordinate");
+    ping_out.ship_y = FiniteF64(r + ping::ShipYcoordinate, p + "ShipYcoordinate");
+    ping_out.ship_x = FiniteF64(r + ping::ShipXcoordinate, p + "ShipXcoordinate");
     ExpectZero(r + ping::ShipAltitude, 4, p + "ShipAltitude, ShipDepth");
     ExpectU(r + ping::FixTimeHour, 1, t.hour, p + "FixTimeHour (= ping time)");
     ExpectU(r + ping::FixTimeMinute, 1, t.minute, p + "FixTimeMinute (= ping time)");
@@ -237,8 +257,12 @@ class Parser {
     ExpectU(r + ping::FixTimeHsecond, 1, t.hseconds, p + "FixTimeHsecond (= ping time)");
     ping_out.speed_knots = FiniteF32(r + ping::SensorSpeed, p + "SensorSpeed");
     ExpectZero(r + ping::KP, 4, p + "KP");
-    ping_out.northing_m = FiniteF64(r + ping::SensorYcoordinate, p + "SensorYcoordinate");
-    ping_out.easting_m = FiniteF64(r + ping::SensorXcoordinate, p + "SensorXcoordinate");
+    ping_out.sensor_y = FiniteF64(r + ping::SensorYcoordinate, p + "SensorYcoordinate");
+    ping_out.sensor_x = FiniteF64(r + ping::SensorXcoordinate, p + "SensorXcoordinate");
+    if (nav_units_ == XtfNavUnits::kLatLonDegrees) {
+      ExpectLonLat(r + ping::SensorXcoordinate, r + ping::SensorYcoordinate, p + "Sensor");
+      ExpectLonLat(r + ping::ShipXcoordinate, r + ping::ShipYcoordinate, p + "Ship");
+    }
     ExpectZero(r + ping::SonarStatus, ping::SensorDepth - ping::SonarStatus,
                p + "SonarStatus..CableTension");
     ping_out.sensor_depth_m = FiniteF32(r + ping::SensorDepth, p + "SensorDepth");
@@ -311,6 +335,7 @@ class Parser {
 
   std::string path_;
   std::vector<uint8_t> bytes_;
+  XtfNavUnits nav_units_ = XtfNavUnits::kMetres;  // the file header's
   std::size_t record_bytes_ = 0;
 };
 

@@ -158,6 +158,11 @@ void ValidateInfo(const XtfFileInfo& info) {
     }
   }
   CheckFinite(info.ping_period_s, "XtfFileInfo.ping_period_s", true);
+  if (info.nav_units != XtfNavUnits::kMetres && info.nav_units != XtfNavUnits::kLatLonDegrees) {
+    throw std::invalid_argument("XtfFileInfo.nav_units = " +
+                                std::to_string(static_cast<uint16_t>(info.nav_units)) +
+                                ", expected 0 (metres) or 3 (lat/lon degrees)");
+  }
 }
 
 std::string BaseName(const std::string& path) {
@@ -176,7 +181,7 @@ void FillFileHeader(uint8_t* h, const XtfFileInfo& info, const std::string& path
   PutText(h + file::NoteString, file::NoteStringLen, info.note, "note");
   PutText(h + file::ThisFileName, file::ThisFileNameLen, BaseName(path),
           "(base name of the output path)");
-  PutU16(h + file::NavUnits, 0);
+  PutU16(h + file::NavUnits, static_cast<uint16_t>(info.nav_units));
   PutU16(h + file::NumberOfSonarChannels, 2);
   for (std::size_t i = 0; i < 2; ++i) {
     const XtfChannel& c = info.channels[i];
@@ -203,6 +208,18 @@ void CheckPingValue(double v, uint32_t index, const char* field, bool positive) 
     throw std::invalid_argument("XtfWriter::Add: ping " + std::to_string(index) + " " + field +
                                 " = " + std::to_string(v) + " must be finite" +
                                 (positive ? " and > 0" : ""));
+  }
+}
+
+// NavUnits 3: x a longitude, y a latitude.
+void CheckPingLonLat(double lon_deg, double lat_deg, uint32_t index, const char* x_field, const char* y_field) {
+  if (!(std::abs(lon_deg) <= 180.0)) {
+    throw std::invalid_argument("XtfWriter::Add: ping " + std::to_string(index) + " " + x_field + " = " +
+                                std::to_string(lon_deg) + " is not a longitude in [-180, 180] (NavUnits 3)");
+  }
+  if (!(std::abs(lat_deg) <= 90.0)) {
+    throw std::invalid_argument("XtfWriter::Add: ping " + std::to_string(index) + " " + y_field + " = " +
+                                std::to_string(lat_deg) + " is not a latitude in [-90, 90] (NavUnits 3)");
   }
 }
 
@@ -250,10 +267,14 @@ void XtfWriter::Add(const XtfPing& p) {
       }
     }
   }
-  CheckPingValue(p.easting_m, k, "easting_m", false);
-  CheckPingValue(p.northing_m, k, "northing_m", false);
-  CheckPingValue(p.ship_easting_m, k, "ship_easting_m", false);
-  CheckPingValue(p.ship_northing_m, k, "ship_northing_m", false);
+  CheckPingValue(p.sensor_x, k, "sensor_x", false);
+  CheckPingValue(p.sensor_y, k, "sensor_y", false);
+  CheckPingValue(p.ship_x, k, "ship_x", false);
+  CheckPingValue(p.ship_y, k, "ship_y", false);
+  if (info_.nav_units == XtfNavUnits::kLatLonDegrees) {
+    CheckPingLonLat(p.sensor_x, p.sensor_y, k, "sensor_x", "sensor_y");
+    CheckPingLonLat(p.ship_x, p.ship_y, k, "ship_x", "ship_y");
+  }
   CheckPingValue(p.heading_deg, k, "heading_deg", false);
   CheckPingValue(p.pitch_deg, k, "pitch_deg", false);
   CheckPingValue(p.roll_deg, k, "roll_deg", false);
@@ -281,15 +302,15 @@ void XtfWriter::Add(const XtfPing& p) {
   const float half_sound_velocity_mps = p.sound_velocity_mps * 0.5f;
   PutF32(r + ping::SoundVelocity, half_sound_velocity_mps);
   PutF32(r + ping::ComputedSoundVelocity, p.sound_velocity_mps);
-  PutF64(r + ping::ShipYcoordinate, p.ship_northing_m);
-  PutF64(r + ping::ShipXcoordinate, p.ship_easting_m);
+  PutF64(r + ping::ShipYcoordinate, p.ship_y);
+  PutF64(r + ping::ShipXcoordinate, p.ship_x);
   PutU8(r + ping::FixTimeHour, t.hour);
   PutU8(r + ping::FixTimeMinute, t.minute);
   PutU8(r + ping::FixTimeSecond, t.second);
   PutU8(r + ping::FixTimeHsecond, t.hseconds);
   PutF32(r + ping::SensorSpeed, p.speed_knots);
-  PutF64(r + ping::SensorYcoordinate, p.northing_m);
-  PutF64(r + ping::SensorXcoordinate, p.easting_m);
+  PutF64(r + ping::SensorYcoordinate, p.sensor_y);
+  PutF64(r + ping::SensorXcoordinate, p.sensor_x);
   PutF32(r + ping::SensorDepth, p.sensor_depth_m);
   PutF32(r + ping::SensorPrimaryAltitude, p.altitude_m);
   PutF32(r + ping::SensorPitch, p.pitch_deg);

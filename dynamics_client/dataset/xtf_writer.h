@@ -1,7 +1,7 @@
 // Side-scan pings as an XTF file (eXtended Triton Format, Triton Imaging rev. 35 and
 // later; the X41 SampleFormat byte is filled in too). The file is the 1024-byte
 // XTFFILEHEADER (two CHANINFO records used: port = channel 0, starboard = channel 1;
-// NavUnits 0 = metres) followed by one XTF_HEADER_SONAR packet per ping:
+// NavUnits 0 = metres or 3 = lat/lon degrees, XtfFileInfo.nav_units) followed by one XTF_HEADER_SONAR packet per ping:
 //   XTFPINGHEADER (256 bytes) | XTFPINGCHANHEADER port (64) | port samples |
 //   XTFPINGCHANHEADER starboard (64) | starboard samples | zeros to a multiple of 64,
 // NumBytesThisRecord being that padded total. Samples are unsigned, 1 or 2 bytes,
@@ -22,8 +22,10 @@
 //   time      Year..HSeconds in UTC, rounded to the nearest 0.01 s (the ping header
 //             has no finer field), JulianDay = day of the year, 1 = 1 January;
 //             FixTime* = the same time (the navigation is sampled at the ping).
-//   nav       SensorXcoordinate = easting, SensorYcoordinate = northing (metres),
-//             Ship{X,Y}coordinate likewise; doubles, written bit for bit.
+//   nav       NavUnits 0: SensorXcoordinate = easting, SensorYcoordinate = northing
+//             (metres); NavUnits 3: SensorXcoordinate = longitude, SensorYcoordinate
+//             = latitude (degrees, WGS 84); Ship{X,Y}coordinate likewise; doubles,
+//             written bit for bit.
 //   attitude  SensorHeading / SensorPitch (nose up +) / SensorRoll (starboard down +)
 //             in degrees, SensorPrimaryAltitude and SensorDepth in metres,
 //             SensorSpeed in knots; floats, written bit for bit.
@@ -61,6 +63,12 @@ struct XtfChannel {                   // one per side: port is channel 0, starbo
                                       // (XTFPINGCHANHEADER.SlantRange of every ping)
 };
 
+// XTFFILEHEADER.NavUnits: what the ping headers' X/Y coordinates hold.
+enum class XtfNavUnits : uint16_t {
+  kMetres = 0,          // X easting, Y northing, metres
+  kLatLonDegrees = 3,   // X longitude in [-180, 180], Y latitude in [-90, 90], degrees
+};
+
 struct XtfFileInfo {
   std::string system_name;            // SonarName, at most 15 ASCII characters
   std::string recording_program;      // RecordingProgramName, at most 7
@@ -68,13 +76,16 @@ struct XtfFileInfo {
   std::array<XtfChannel, 2> channels;
   std::string recording_program_version;  // RecordingProgramVersion, at most 7
   float ping_period_s = 0.0f;         // XTFPINGCHANHEADER.SecondsPerPing, 0 = not given
+  XtfNavUnits nav_units = XtfNavUnits::kMetres;  // NavUnits; the pings' X/Y follow it
 };
 
 struct XtfPing {
   uint32_t ping_number = 0;
   double unix_time_s = 0.0;           // UTC; stored as Year..HSeconds and JulianDay
-  double easting_m = 0.0, northing_m = 0.0;            // SensorX/Ycoordinate
-  double ship_easting_m = 0.0, ship_northing_m = 0.0;  // ShipX/Ycoordinate
+  // SensorX/Ycoordinate and ShipX/Ycoordinate, in XtfFileInfo.nav_units: easting and
+  // northing (m), or longitude and latitude (deg).
+  double sensor_x = 0.0, sensor_y = 0.0;
+  double ship_x = 0.0, ship_y = 0.0;
   float heading_deg = 0.0f, pitch_deg = 0.0f, roll_deg = 0.0f, altitude_m = 0.0f,
         sensor_depth_m = 0.0f, speed_knots = 0.0f, sound_velocity_mps = 0.0f;
   std::vector<uint16_t> port, starboard;  // samples, index 0 at the transducer
@@ -235,7 +246,8 @@ class XtfWriter {
 
   // Appends one ping. Throws std::invalid_argument when a side has the wrong number
   // of samples, a sample does not fit bytes_per_sample (naming ping and index), the
-  // time is out of range or a value is not finite; std::runtime_error when writing
+  // time is out of range, a value is not finite or, with NavUnits 3, a longitude is
+  // outside [-180, 180] or a latitude outside [-90, 90]; std::runtime_error when writing
   // fails or the writer is closed. A rejected ping writes nothing.
   void Add(const XtfPing& ping);
 

@@ -213,8 +213,8 @@ TEST_F(DatasetRunnerTest, XtfHoldsTheWaterfallPingsAndNavigation) {
   for (size_t p = 0; p < xtf.pings.size(); ++p) {
     const XtfPing& ping = xtf.pings[p];
     const auto& position = sidecar["pings"][p]["vehicle_pose_ned"]["position_m"];
-    EXPECT_EQ(ping.northing_m, position[0].get<double>());
-    EXPECT_EQ(ping.easting_m, position[1].get<double>());
+    EXPECT_EQ(ping.sensor_y, position[0].get<double>());
+    EXPECT_EQ(ping.sensor_x, position[1].get<double>());
     EXPECT_EQ(ping.ping_number, p + 1);
     ASSERT_EQ(ping.port.size(), n);
     for (uint32_t k = 0; k < n; k += 17) {

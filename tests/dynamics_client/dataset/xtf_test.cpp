@@ -76,10 +76,10 @@ std::vector<XtfPing> MakePings(const XtfFileInfo& info, int count, uint64_t seed
     XtfPing p;
     p.ping_number = 1000u + 3u * static_cast<uint32_t>(k);
     p.unix_time_s = (179720630000.0 + 7.0 * k) / 100.0;
-    p.easting_m = 500000.0 + 1e4 * rng.NextUniform();
-    p.northing_m = 6e6 + 1e4 * rng.NextUniform();
-    p.ship_easting_m = p.easting_m - 13.25 - rng.NextUniform();
-    p.ship_northing_m = p.northing_m + rng.NextUniform();
+    p.sensor_x = 500000.0 + 1e4 * rng.NextUniform();
+    p.sensor_y = 6e6 + 1e4 * rng.NextUniform();
+    p.ship_x = p.sensor_x - 13.25 - rng.NextUniform();
+    p.ship_y = p.sensor_y + rng.NextUniform();
     p.heading_deg = static_cast<float>(360.0 * rng.NextUniform());
     p.pitch_deg = static_cast<float>(rng.NextGaussian());
     p.roll_deg = static_cast<float>(-rng.NextGaussian());
@@ -164,10 +164,10 @@ TEST(XtfTest, RoundTripIsExact) {
     SCOPED_TRACE("ping " + std::to_string(k));
     EXPECT_EQ(b.ping_number, a.ping_number);
     EXPECT_EQ(Bits(b.unix_time_s), Bits(a.unix_time_s));
-    EXPECT_EQ(Bits(b.easting_m), Bits(a.easting_m));
-    EXPECT_EQ(Bits(b.northing_m), Bits(a.northing_m));
-    EXPECT_EQ(Bits(b.ship_easting_m), Bits(a.ship_easting_m));
-    EXPECT_EQ(Bits(b.ship_northing_m), Bits(a.ship_northing_m));
+    EXPECT_EQ(Bits(b.sensor_x), Bits(a.sensor_x));
+    EXPECT_EQ(Bits(b.sensor_y), Bits(a.sensor_y));
+    EXPECT_EQ(Bits(b.ship_x), Bits(a.ship_x));
+    EXPECT_EQ(Bits(b.ship_y), Bits(a.ship_y));
     EXPECT_EQ(Bits(b.heading_deg), Bits(a.heading_deg));
     EXPECT_EQ(Bits(b.pitch_deg), Bits(a.pitch_deg));
     EXPECT_EQ(Bits(b.roll_deg), Bits(a.roll_deg));
@@ -261,11 +261,11 @@ TEST(XtfTest, FieldsSitAtTheDocumentedOffsets) {
   EXPECT_EQ(U32(b, r + 28), p.ping_number);
   EXPECT_EQ(F32(b, r + 32), p.sound_velocity_mps / 2.0f);
   EXPECT_EQ(F32(b, r + 72), p.sound_velocity_mps);
-  EXPECT_EQ(F64(b, r + 128), p.ship_northing_m);
-  EXPECT_EQ(F64(b, r + 136), p.ship_easting_m);
+  EXPECT_EQ(F64(b, r + 128), p.ship_y);
+  EXPECT_EQ(F64(b, r + 136), p.ship_x);
   EXPECT_EQ(F32(b, r + 152), p.speed_knots);
-  EXPECT_EQ(F64(b, r + 160), p.northing_m);
-  EXPECT_EQ(F64(b, r + 168), p.easting_m);
+  EXPECT_EQ(F64(b, r + 160), p.sensor_y);
+  EXPECT_EQ(F64(b, r + 168), p.sensor_x);
   EXPECT_EQ(F32(b, r + 184), 0.0f);  // Layback must stay 0 or viewers move the fish
   EXPECT_EQ(F32(b, r + 192), p.sensor_depth_m);
   EXPECT_EQ(F32(b, r + 196), p.altitude_m);
@@ -286,6 +286,73 @@ TEST(XtfTest, FieldsSitAtTheDocumentedOffsets) {
   EXPECT_EQ(F32(b, c0 + 8), static_cast<float>(ground));
   for (std::size_t j = 0; j < 501; ++j) ASSERT_EQ(b[c0 + kChan + j], p.port[j]) << j;
   for (std::size_t j = 0; j < 737; ++j) ASSERT_EQ(U16(b, c1 + kChan + 2 * j), p.starboard[j]) << j;
+}
+
+TEST(XtfTest, NavUnits3CarriesLongitudeInXAndLatitudeInY) {
+  XtfFileInfo info = MakeInfo(1, 64, 2, 64);
+  info.nav_units = XtfNavUnits::kLatLonDegrees;
+  std::vector<XtfPing> pings = MakePings(info, 3, 11);
+  for (std::size_t k = 0; k < pings.size(); ++k) {
+    pings[k].sensor_x = 5.35 + 1e-5 * static_cast<double>(k);      // longitude
+    pings[k].sensor_y = 43.3 + 3e-5 * static_cast<double>(k);      // latitude
+    pings[k].ship_x = pings[k].sensor_x - 1e-6;
+    pings[k].ship_y = pings[k].sensor_y + 2e-6;
+  }
+  const std::string path = WriteFile(::testing::TempDir() + "xtf_latlon.xtf", info, pings);
+  const std::vector<uint8_t> b = ReadBytes(path);
+  EXPECT_EQ(U16(b, 164), 3);  // NavUnits: lat/lon
+  for (std::size_t k = 0; k < pings.size(); ++k) {
+    const std::size_t r = kFile + k * (kPing + 2 * kChan + 64 + 2 * 64);
+    EXPECT_EQ(F64(b, r + 128), pings[k].ship_y) << "ShipYcoordinate = latitude, ping " << k;
+    EXPECT_EQ(F64(b, r + 136), pings[k].ship_x) << "ShipXcoordinate = longitude, ping " << k;
+    EXPECT_EQ(F64(b, r + 160), pings[k].sensor_y) << "SensorYcoordinate = latitude, ping " << k;
+    EXPECT_EQ(F64(b, r + 168), pings[k].sensor_x) << "SensorXcoordinate = longitude, ping " << k;
+  }
+  const XtfFile read = ReadXtf(path);
+  EXPECT_EQ(read.info.nav_units, XtfNavUnits::kLatLonDegrees);
+  ASSERT_EQ(read.pings.size(), pings.size());
+  for (std::size_t k = 0; k < pings.size(); ++k) {
+    EXPECT_EQ(Bits(read.pings[k].sensor_x), Bits(pings[k].sensor_x));
+    EXPECT_EQ(Bits(read.pings[k].sensor_y), Bits(pings[k].sensor_y));
+    EXPECT_EQ(Bits(read.pings[k].ship_x), Bits(pings[k].ship_x));
+    EXPECT_EQ(Bits(read.pings[k].ship_y), Bits(pings[k].ship_y));
+  }
+  // A metres file reads back as NavUnits 0.
+  EXPECT_EQ(ReadXtf(WriteFile(::testing::TempDir() + "xtf_metres.xtf", MakeInfo(1, 64, 2, 64),
+                              MakePings(MakeInfo(1, 64, 2, 64), 1, 11)))
+                .info.nav_units,
+            XtfNavUnits::kMetres);
+
+  // The writer refuses metres in a lat/lon file, the reader a latitude beyond 90 deg and
+  // a NavUnits other than 0 and 3.
+  XtfWriter w(::testing::TempDir() + "xtf_latlon_refuse.xtf", info);
+  XtfPing p = pings[0];
+  p.sensor_x = 690150.0;
+  EXPECT_THAT(AddError(w, p), HasSubstr("sensor_x = 690150.000000 is not a longitude in [-180, 180]"));
+  p = pings[0];
+  p.ship_y = -90.5;
+  EXPECT_THAT(AddError(w, p), HasSubstr("ship_y = -90.500000 is not a latitude in [-90, 90]"));
+  w.Close();
+  const std::string bad = ::testing::TempDir() + "xtf_latlon_bad.xtf";
+  std::vector<uint8_t> c = b;
+  const double lat = 91.0;
+  std::memcpy(&c[kFile + 160], &lat, sizeof lat);
+  WriteBytes(bad, c);
+  try {
+    ReadXtf(bad);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("SensorYcoordinate): NavUnits 3: expected a latitude in [-90, 90], found 91"));
+  }
+  c = b;
+  c[164] = 2;
+  WriteBytes(bad, c);
+  try {
+    ReadXtf(bad);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("NavUnits): expected 0 (metres) or 3 (lat/lon degrees), found 2"));
+  }
 }
 
 TEST(XtfTest, TimeFieldsOfAKnownDate) {
@@ -438,8 +505,8 @@ TEST(XtfTest, WriterRefusesWhatTheFileCannotHold) {
   p.sound_velocity_mps = 0.0f;
   EXPECT_THAT(AddError(w, p), HasSubstr("sound_velocity_mps"));
   p = pings[2];
-  p.easting_m = std::nan("");
-  EXPECT_THAT(AddError(w, p), HasSubstr("easting_m"));
+  p.sensor_x = std::nan("");
+  EXPECT_THAT(AddError(w, p), HasSubstr("sensor_x"));
   p = pings[2];
   p.unix_time_s = -1.0;
   EXPECT_THAT(AddError(w, p), HasSubstr("unix_time_s"));
