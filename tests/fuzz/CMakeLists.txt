@@ -43,6 +43,8 @@ find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(Threads REQUIRED)
+pkg_check_modules(GDAL REQUIRED IMPORTED_TARGET gdal)
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
 find_program(BATHYRAY_PROTOC protoc REQUIRED)
 
 # Every instrumented object: coverage for libFuzzer, ASan, UBSan; a UBSan report aborts
@@ -81,9 +83,14 @@ add_library(fuzz_proto STATIC
   ${BATHYRAY_ROOT}/proto/message_file.cpp
   ${BATHYRAY_ROOT}/proto/text_scan.cpp
   ${BATHYRAY_ROOT}/proto/scene_upload.cpp
-  ${BATHYRAY_ROOT}/proto/seabed_material.cpp)
+  ${BATHYRAY_ROOT}/proto/seabed_material.cpp
+  ${BATHYRAY_ROOT}/proto/checks.cpp
+  ${BATHYRAY_ROOT}/proto/number_text.cpp
+  ${BATHYRAY_ROOT}/proto/ply_header.cpp
+  ${BATHYRAY_ROOT}/proto/geodesy.cpp)
 target_include_directories(fuzz_proto PUBLIC ${BATHYRAY_ROOT})
-target_link_libraries(fuzz_proto PUBLIC fuzz_proto_gen Eigen3::Eigen OpenSSL::Crypto yaml-cpp)
+target_link_libraries(fuzz_proto PUBLIC fuzz_proto_gen Eigen3::Eigen OpenSSL::Crypto yaml-cpp
+  PkgConfig::PROJ)
 
 # The server sources the targets call: scene readers and builder (the two CGAL
 # translation units, object_mesh and xyz_soundings, are the slow ones to compile),
@@ -99,6 +106,7 @@ add_library(fuzz_server STATIC
   ${BATHYRAY_ROOT}/render_server/scene/xyz_soundings.cpp
   ${BATHYRAY_ROOT}/render_server/scene/object_mesh.cpp
   ${BATHYRAY_ROOT}/render_server/scene/terrain_loader.cpp
+  ${BATHYRAY_ROOT}/render_server/scene/gdal_raster.cpp
   ${BATHYRAY_ROOT}/render_server/scene/material_map.cpp
   ${BATHYRAY_ROOT}/render_server/scene/scene_builder.cpp
   ${BATHYRAY_ROOT}/render_server/scene/scene_memory_estimate.cpp
@@ -110,7 +118,7 @@ add_library(fuzz_server STATIC
   ${BATHYRAY_ROOT}/render_server/camera/camera_projection.cpp
   ${BATHYRAY_FUZZ_ACOUSTIC_SRCS})
 target_link_libraries(fuzz_server PUBLIC fuzz_proto embree CGAL::CGAL opencv_core opencv_imgcodecs
-  yaml-cpp Threads::Threads)
+  yaml-cpp PkgConfig::GDAL Threads::Threads)
 
 set(BATHYRAY_FUZZ_TARGETS
   fuzz_render_request fuzz_scene_description fuzz_message_file
