@@ -23,6 +23,7 @@
 #include <google/protobuf/util/json_util.h>
 
 #include "bathyray/v1/vehicle_service.grpc.pb.h"
+#include "dynamics_client/control/control_hook_chain.h"
 #include "dynamics_client/mission/mission_runner.h"
 #include "dynamics_client/mission/run_setup.h"
 #include "proto/message_file.h"
@@ -456,6 +457,23 @@ TEST(ControlPort, StreamsEveryReadingFrameAndStateOfTheRun) {
 // throws RunInterrupted at the top of the next one, so trajectory.csv holds t = 0 only.
 // A watchdog grants steps if the run still waits long after the stop, so a broken wait
 // fails this test (watchdog_fired) instead of hanging it.
+// Sets the stop flag when the run's first step reaches the controller's turn.
+class StopAtFirstStep final : public ControlHook {
+ public:
+  explicit StopAtFirstStep(std::atomic<bool>* stop) : stop_(stop) {}
+  void Start(const ControlVehicleInfo&) override {}
+  void OnReading(const std::string&, std::string_view, std::span<const double>, bool) override {}
+  void OnFrame(const std::string&, double, uint64_t, bool, const v1::RenderResult&) override {}
+  void BeforeCommands(double, uint64_t step) override {
+    if (step == 0) stop_->store(true);
+  }
+  void ApplyCommands(double, double, const VehicleState&, ActuatorCommands*) override {}
+  void Finish(double) override {}
+
+ private:
+  std::atomic<bool>* stop_;
+};
+
 TEST(ControlPort, LockStepWithoutAControllerStopsWhenAsked) {
   RunSetup setup =
       LoadScenarioRun(std::string(BATHYRAY_SOURCE_DIR) + "/tests/e2e/control_port_remus.yaml");
@@ -470,10 +488,10 @@ TEST(ControlPort, LockStepWithoutAControllerStopsWhenAsked) {
   std::condition_variable cv;
   bool run_returned = false;
   bool watchdog_fired = false;
-  std::thread stopper([&stop] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    stop.store(true);
-  });
+  // The stop comes as the run reaches its first lock-step wait (a hook ahead of the port
+  // in the chain), however long the run took to start on a loaded machine.
+  StopAtFirstStep stopper(&stop);
+  ControlHookChain hooks({&stopper, &port});
   std::thread watchdog([&] {
     std::unique_lock lock(mu);
     if (cv.wait_for(lock, std::chrono::seconds(30), [&] { return run_returned; })) return;
@@ -493,7 +511,7 @@ TEST(ControlPort, LockStepWithoutAControllerStopsWhenAsked) {
   });
   auto connection = RenderConnection::Open("");
   RunOptions run_options;
-  run_options.control = &port;
+  run_options.control = &hooks;
   run_options.stop = &stop;
   bool interrupted = false;
   try {
@@ -506,7 +524,6 @@ TEST(ControlPort, LockStepWithoutAControllerStopsWhenAsked) {
     run_returned = true;
   }
   cv.notify_all();
-  stopper.join();
   watchdog.join();
   EXPECT_TRUE(interrupted);
   EXPECT_FALSE(watchdog_fired) << "the lock-step wait ignored the stop flag for 30 s";
