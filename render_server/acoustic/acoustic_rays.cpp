@@ -17,6 +17,9 @@ void TraceRefracted(const EmbreeScene& bvh, const SonarSignal& signal,
                     double max_range_m, std::vector<RayChord>* chords, AcousticHit* out) {
   *out = AcousticHit{};
   const double max_time_s = max_range_m / signal.sound_speed_mps;
+  // A range so short that its travel time underflows (a subnormal max_range_m) reaches
+  // nothing.
+  if (!(max_time_s > 0.0)) return;
   TraceRefractedRay(*signal.profile, origin_W, direction_W.cast<double>().normalized(), max_time_s,
                     kChordSagittaM, chords);
   double path_m = 0.0;
