@@ -109,6 +109,7 @@ add_subdirectory(python)
 # library in lib/bathyray/ (where dynamics_client looks for the module), the Python
 # package (python/CMakeLists.txt). The camera's shaders are read from the source tree.
 install(TARGETS render_server dynamics_client dynamics_client-dataset dynamics_client-import
+        dynamics_client-products
         RUNTIME DESTINATION bin)
 install(TARGETS bathyray_render_service bathyray_schema LIBRARY DESTINATION lib/bathyray)
 

@@ -11,10 +11,11 @@
 #   mission                      scenario files and the run
 #   ui                           the browser console (civetweb)
 #   cmd                          the command line of the thin dynamics_client
-# and two products on top, each its own executable reached git-style through the same
+# and three products on top, each its own executable reached git-style through the same
 # command line (proto/sibling_tool.h):
 #   dataset  -> dynamics_client-dataset   (uses render_server's scene and camera)
 #   import   -> dynamics_client-import    (Coin, Assimp, OpenCV, pugixml)
+#   products -> dynamics_client-products  (GDAL: a run's GeoTIFF mosaic and bathymetry)
 bathyray_folder_library(output FOLDER output DEPENDS proto LIBS PkgConfig::LIBPNG JPEG::JPEG)
 bathyray_folder_library(environment FOLDER environment DEPENDS proto)
 bathyray_folder_library(actuators FOLDER actuators DEPENDS proto)
@@ -79,6 +80,9 @@ bathyray_folder_library(import FOLDER import DEPENDS mission dynamics output sce
   EXCLUDE import_main.cpp
   LIBS CLI11::CLI11 Coin::Coin assimp::assimp pugixml::pugixml opencv_core opencv_imgcodecs
        opencv_imgproc)
+bathyray_folder_library(products FOLDER products DEPENDS proto
+  EXCLUDE products_main.cpp
+  LIBS PkgConfig::GDAL nlohmann_json::nlohmann_json)
 
 # The thin client a vehicle runs: flying, the console, the control port and talking to
 # a farm. No renderer: with no --server it loads libbathyray_render_service.so.
@@ -86,18 +90,20 @@ add_executable(dynamics_client cmd/dynamics_client_main.cpp)
 target_link_libraries(dynamics_client PRIVATE bathyray::cmd bathyray::warnings)
 # The module and the tools it runs are built with it.
 add_dependencies(dynamics_client bathyray_render_service dynamics_client-dataset
-  dynamics_client-import)
+  dynamics_client-import dynamics_client-products)
 
 add_executable(dynamics_client-dataset dataset/dataset_main.cpp)
 target_link_libraries(dynamics_client-dataset PRIVATE bathyray::dataset CLI11::CLI11 bathyray::warnings)
 add_executable(dynamics_client-import import/import_main.cpp)
 target_link_libraries(dynamics_client-import PRIVATE bathyray::import CLI11::CLI11 bathyray::warnings)
+add_executable(dynamics_client-products products/products_main.cpp)
+target_link_libraries(dynamics_client-products PRIVATE bathyray::products CLI11::CLI11 bathyray::warnings)
 
 # All of the client, for the tests and benchmarks.
 add_library(bathyray_dynamics_client INTERFACE)
 add_library(bathyray::dynamics_client ALIAS bathyray_dynamics_client)
 target_link_libraries(bathyray_dynamics_client INTERFACE bathyray_cmd bathyray_ui bathyray_dataset
-  bathyray_import bathyray_mission bathyray_transport bathyray_control bathyray_guidance
+  bathyray_import bathyray_products bathyray_mission bathyray_transport bathyray_control bathyray_guidance
   bathyray_sensors bathyray_dynamics bathyray_actuators bathyray_environment bathyray_output
   bathyray_proto)
 

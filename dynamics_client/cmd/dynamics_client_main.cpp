@@ -1,5 +1,5 @@
 // dynamics_client: a thin AUV simulator that requests its sensor frames over gRPC.
-// `dynamics_client dataset|import ...` becomes dynamics_client-dataset|-import with the
+// `dynamics_client dataset|import|products ...` becomes dynamics_client-dataset|-import|-products with the
 // same words (git-style, proto/sibling_tool.h): exec'd, so the tool keeps this process's
 // id and gets its signals (a Ctrl-C or a `kill -INT` reaches it alone).
 #include <cstdio>
@@ -12,7 +12,7 @@
 
 int main(int argc, char** argv) {
   if (argc >= 2) {
-    for (const std::string tool : {"dataset", "import"}) {
+    for (const std::string tool : {"dataset", "import", "products"}) {
       if (tool != argv[1]) continue;
       try {
         const std::string path = bathyray::RequireSiblingTool("dynamics_client-" + tool,

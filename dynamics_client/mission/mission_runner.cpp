@@ -58,7 +58,7 @@ FrameStreamOptions MakeStreamOptions(const RunSetup& setup, const Pacer& pacer,
 // frame is built from SceneInfo's geo_origin. Other scenes ask the server nothing, so
 // their runs stay as they were.
 std::optional<LocalTangentFrame> SceneGeoFrame(const RunSetup& setup, const SceneBundle& scene,
-                                               RenderConnection& connection) {
+                                               RenderConnection& connection, RunSummary* summary) {
   if (!ReadsTerrainWithGdal(setup.scene.terrain())) return std::nullopt;
   v1::SceneInfo info;
   const grpc::Status status = UploadSceneBundle(connection, scene.chunks, &info);
@@ -68,6 +68,9 @@ std::optional<LocalTangentFrame> SceneGeoFrame(const RunSetup& setup, const Scen
                              status.error_message());
   }
   if (info.crs_wkt().empty() || !info.has_geo_origin()) return std::nullopt;
+  summary->crs_wkt = info.crs_wkt();
+  summary->geo_origin_lat_deg = info.geo_origin().lat_deg();
+  summary->geo_origin_lon_deg = info.geo_origin().lon_deg();
   return LocalTangentFrame(info.geo_origin());
 }
 
@@ -223,7 +226,7 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
   const std::shared_ptr<const SceneBundle> scene = MakeSceneBundle(setup);
   summary.scene_id = scene->scene_id;
   connection.WaitUntilReachable(std::chrono::milliseconds(5000));
-  const std::optional<LocalTangentFrame> geo_frame = SceneGeoFrame(setup, *scene, connection);
+  const std::optional<LocalTangentFrame> geo_frame = SceneGeoFrame(setup, *scene, connection, &summary);
 
   const RunClock clock = MakeRunClock(scenario);
   summary.duration_s = clock.duration_s;

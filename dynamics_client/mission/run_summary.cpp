@@ -113,6 +113,11 @@ void WriteRunJson(const RunSetup& setup, const RunSummary& summary, const std::s
   json["scenario"] = nlohmann::json::parse(scenario_json);
   json["seeds"] = SeedsJson(setup);
   json["summary"] = SummaryJson(summary);
+  if (!summary.crs_wkt.empty()) {
+    json["geo"]["crs_wkt"] = summary.crs_wkt;
+    json["geo"]["geo_origin"]["lat_deg"] = summary.geo_origin_lat_deg;
+    json["geo"]["geo_origin"]["lon_deg"] = summary.geo_origin_lon_deg;
+  }
   WriteJson(json, path);
 }
 

@@ -74,6 +74,12 @@ struct RunSummary {
   double wall_time_s = 0.0;  // not written to the JSON files
   std::vector<VehicleSummary> vehicles;
   std::vector<FaultRecord> faults;
+  // Georeferenced scenes only (else crs_wkt is empty): the scene's CRS (WKT2) and the
+  // geographic origin of NED, as the server read them; run.json's "geo", from which
+  // `dynamics_client products` georeferences its GeoTIFFs.
+  std::string crs_wkt;
+  double geo_origin_lat_deg = 0.0;
+  double geo_origin_lon_deg = 0.0;
 };
 
 // Counts a frame (or ray) of request `sequence` that failed: frames_failed, and

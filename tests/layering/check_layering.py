@@ -8,7 +8,7 @@ DEPENDS...) and fails, naming the file and line, when
   2. a layer rule is broken:
      - proto/ (the common layer) reaches no render_server/ or dynamics_client/ target;
      - render_server/ targets reach no dynamics_client/ target;
-     - the core client targets (all of dynamics_client/ but dataset and import, the
+     - the core client targets (all of dynamics_client/ but dataset, import and products, the
        products on top) reach no render_server/ target;
   3. the declared dependencies have a cycle.
 It also checks itself: --self-test runs it on a synthetic tree with one forbidden
@@ -23,7 +23,7 @@ import sys
 import tempfile
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
-PRODUCTS = {"dataset", "import"}  # dynamics_client/ products above the flight simulator
+PRODUCTS = {"dataset", "import", "products"}  # dynamics_client/ products above the flight simulator
 
 
 def read_targets(path):
