@@ -323,6 +323,7 @@ int DynamicsClientMain(int argc, char** argv) {
         setup.scenario.mutable_pacing()->set_mode(v1::Pacing::REAL_TIME);
       }
       auto connection = RenderConnection::Open(server, security);
+      ResolveRunGeoInputs(&setup, *connection);
       RunOptions run_options;
       run_options.lanes = lanes;
       run_options.stop = InstallStopSignal(

@@ -9,6 +9,7 @@
 #include "dynamics_client/control/control_hook.h"
 #include "dynamics_client/environment/environment_model.h"
 #include "dynamics_client/mission/fault_schedule.h"
+#include "dynamics_client/mission/geo_inputs.h"
 #include "dynamics_client/mission/pacer.h"
 #include "dynamics_client/mission/run_clock.h"
 #include "dynamics_client/mission/vehicle_runner.h"
@@ -57,8 +58,8 @@ FrameStreamOptions MakeStreamOptions(const RunSetup& setup, const Pacer& pacer,
 // bundle is uploaded once before the run (the lanes then find the scene loaded) and the
 // frame is built from SceneInfo's geo_origin. Other scenes ask the server nothing, so
 // their runs stay as they were.
-std::optional<LocalTangentFrame> SceneGeoFrame(const RunSetup& setup, const SceneBundle& scene,
-                                               RenderConnection& connection, RunSummary* summary) {
+std::optional<SceneGeo> SceneGeoFrame(const RunSetup& setup, const SceneBundle& scene,
+                                      RenderConnection& connection, RunSummary* summary) {
   if (!ReadsTerrainWithGdal(setup.scene.terrain())) return std::nullopt;
   v1::SceneInfo info;
   const grpc::Status status = UploadSceneBundle(connection, scene.chunks, &info);
@@ -68,10 +69,14 @@ std::optional<LocalTangentFrame> SceneGeoFrame(const RunSetup& setup, const Scen
                              status.error_message());
   }
   if (info.crs_wkt().empty() || !info.has_geo_origin()) return std::nullopt;
-  summary->crs_wkt = info.crs_wkt();
-  summary->geo_origin_lat_deg = info.geo_origin().lat_deg();
-  summary->geo_origin_lon_deg = info.geo_origin().lon_deg();
-  return LocalTangentFrame(info.geo_origin());
+  if (summary != nullptr) {
+    summary->crs_wkt = info.crs_wkt();
+    summary->geo_origin_lat_deg = info.geo_origin().lat_deg();
+    summary->geo_origin_lon_deg = info.geo_origin().lon_deg();
+  }
+  return SceneGeo{LocalTangentFrame(info.geo_origin()),
+                  Eigen::Vector2d(info.bounds_min_ned_m().x(), info.bounds_min_ned_m().y()),
+                  Eigen::Vector2d(info.bounds_max_ned_m().x(), info.bounds_max_ned_m().y())};
 }
 
 Fleet MakeFleet(const RunSetup& setup, const EnvironmentModel& environment,
@@ -217,16 +222,31 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
   return RunMission(setup, connection, out_dir, options);
 }
 
-RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
+void ResolveRunGeoInputs(RunSetup* setup, RenderConnection& connection) {
+  if (!HasGeoInputs(*setup)) return;
+  const std::shared_ptr<const SceneBundle> scene = MakeSceneBundle(*setup);
+  connection.WaitUntilReachable(std::chrono::milliseconds(5000));
+  ResolveGeoInputs(SceneGeoFrame(*setup, *scene, connection, nullptr), setup->scenario.name(), setup);
+}
+
+RunSummary RunMission(const RunSetup& given, RenderConnection& connection,
                       const std::string& out_dir, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const v1::Scenario& scenario = setup.scenario;
   RunSummary summary;
-  summary.scenario_name = scenario.name();
-  const std::shared_ptr<const SceneBundle> scene = MakeSceneBundle(setup);
+  summary.scenario_name = given.scenario.name();
+  const std::shared_ptr<const SceneBundle> scene = MakeSceneBundle(given);
   summary.scene_id = scene->scene_id;
   connection.WaitUntilReachable(std::chrono::milliseconds(5000));
-  const std::optional<LocalTangentFrame> geo_frame = SceneGeoFrame(setup, *scene, connection, &summary);
+  const std::optional<SceneGeo> scene_geo = SceneGeoFrame(given, *scene, connection, &summary);
+  const LocalTangentFrame* geo_frame = scene_geo ? &scene_geo->frame : nullptr;
+  // Lat/lon inputs the caller left unresolved: on a copy (the scene is the same).
+  std::optional<RunSetup> resolved;
+  if (HasGeoInputs(given)) {
+    resolved = given;
+    ResolveGeoInputs(scene_geo, given.scenario.name(), &*resolved);
+  }
+  const RunSetup& setup = resolved ? *resolved : given;
+  const v1::Scenario& scenario = setup.scenario;
 
   const RunClock clock = MakeRunClock(scenario);
   summary.duration_s = clock.duration_s;
@@ -235,7 +255,7 @@ RunSummary RunMission(const RunSetup& setup, RenderConnection& connection,
   std::filesystem::create_directories(out_dir);
   const EnvironmentModel environment = MakeEnvironmentModel(scenario.environment());
   const Fleet vehicles =
-      MakeFleet(setup, environment, out_dir, options, geo_frame ? &*geo_frame : nullptr);
+      MakeFleet(setup, environment, out_dir, options, geo_frame);
   StartControl(options, scenario, clock, vehicles);
   FaultSchedule faults(scenario.faults(), FaultTargets(setup));
 

@@ -39,6 +39,13 @@ class RunInterrupted : public std::runtime_error {
   RunInterrupted() : std::runtime_error("run interrupted") {}
 };
 
+// Resolves the run's lat/lon inputs (geo_inputs.h) in place when it has any: uploads
+// the scene once to learn its frame. RunMission does the same on a copy; `run` calls
+// this first so that the console shows the areas where they are. Throws as
+// ResolveGeoInputs, and std::runtime_error when the upload fails.
+void ResolveRunGeoInputs(RunSetup* setup, RenderConnection& connection);
+
+
 // Throws std::runtime_error when the scene cannot be loaded or outputs not written;
 // frames that fail (bad request, lost server, scheduled outage) are logged with
 // their status and counted, and the run goes on.

@@ -11,6 +11,7 @@
 #include "dynamics_client/guidance/mission_controller.h"
 #include "dynamics_client/mission/imported_run.h"
 #include "dynamics_client/mission/fault_schedule.h"
+#include "dynamics_client/mission/geo_inputs.h"
 #include "dynamics_client/mission/operating_area.h"
 #include "dynamics_client/mission/scene_file.h"
 #include "dynamics_client/sensors/internal/internal_sensor.h"
@@ -75,10 +76,13 @@ void ValidateVehicle(const VehicleSetup& v, const std::string& prefix, const std
       Fail(source, prefix + "commands and " + prefix +
                        "mission exclude each other: the mission drives every actuator");
     }
-    try {
-      MissionController controller(*v.mission, model, prefix + "mission");
-    } catch (const std::invalid_argument& e) {
-      Fail(source, e.what());
+    // Given in lat/lon, the mission is checked once it is resolved (geo_inputs.h).
+    if (!HasGeoInputs(*v.mission)) {
+      try {
+        MissionController controller(*v.mission, model, prefix + "mission");
+      } catch (const std::invalid_argument& e) {
+        Fail(source, e.what());
+      }
     }
   }
   {
@@ -185,9 +189,9 @@ RunSetup LoadScenarioRun(const std::string& scenario_path) {
     if (s.has_mission()) v.mission = s.mission();
     setup.vehicles.push_back(std::move(v));
   } else {
-    if (!s.vehicle_file().empty() || s.has_initial_pose_ned() || s.commands_size() > 0 ||
-        s.sensors_size() > 0 || s.has_mission()) {
-      Fail(scenario_path, "with vehicles set, vehicle_file, initial_pose_ned, commands, "
+    if (!s.vehicle_file().empty() || s.has_initial_pose_ned() || s.has_initial_pose_geo() ||
+        s.commands_size() > 0 || s.sensors_size() > 0 || s.has_mission()) {
+      Fail(scenario_path, "with vehicles set, vehicle_file, initial_pose_ned (or _geo), commands, "
                           "sensors and mission belong inside each vehicles[] entry");
     }
     std::set<std::string> names;
@@ -271,10 +275,17 @@ void ValidateRunSetup(const RunSetup& setup, const std::string& source) {
     os << "pacing.frame_deadline_s must be >= 0, got " << pacing.frame_deadline_s();
     Fail(source, os.str());
   }
-  try {
-    ValidateOperatingAreas(s.areas(), "areas");
-  } catch (const std::invalid_argument& e) {
-    Fail(source, e.what());
+  // Areas in lat/lon are checked once they are resolved (geo_inputs.h).
+  bool areas_in_lat_lon = false;
+  for (const v1::OperatingArea& area : s.areas()) {
+    for (const v1::PolygonVertex& vertex : area.vertices()) areas_in_lat_lon |= vertex.has_position_geo();
+  }
+  if (!areas_in_lat_lon) {
+    try {
+      ValidateOperatingAreas(s.areas(), "areas");
+    } catch (const std::invalid_argument& e) {
+      Fail(source, e.what());
+    }
   }
   if (setup.vehicles.empty()) Fail(source, "the run has no vehicle");
   for (size_t i = 0; i < setup.vehicles.size(); ++i) {
