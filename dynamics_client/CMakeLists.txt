@@ -74,7 +74,7 @@ bathyray_folder_library(cmd FOLDER cmd DEPENDS ui mission control sensors output
 # The products above the flight simulator.
 bathyray_folder_library(dataset FOLDER dataset DEPENDS mission output transport scene acoustic camera proto
   EXCLUDE dataset_main.cpp
-  LIBS CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+  LIBS PkgConfig::GDAL CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(bathyray_dataset PRIVATE BATHYRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 bathyray_folder_library(import FOLDER import DEPENDS mission dynamics output scene proto
   EXCLUDE import_main.cpp

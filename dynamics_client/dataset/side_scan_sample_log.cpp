@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <optional>
+#include <span>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +17,7 @@
 #include "dynamics_client/dataset/xtf_writer.h"
 #include "dynamics_client/dataset/yolo_writer.h"
 #include "proto/frames.h"
+#include "proto/geodesy.h"
 #include "proto/proto_conversions.h"
 #include "render_server/acoustic/seawater.h"
 
@@ -188,8 +191,15 @@ class SideScanSampleLog : public SensorLog {
     XtfFileInfo info;
     info.system_name = "Bathyray";
     info.recording_program = "bathyry";
+    // A window of a georeferenced raster: positions on the Earth (NavUnits 3) through the
+    // world's local tangent frame; else the local grid.
+    std::optional<LocalTangentFrame> geo;
+    if (context_.world->window && context_.world->window->geo_origin) {
+      geo.emplace(*context_.world->window->geo_origin);
+      info.nav_units = XtfNavUnits::kLatLonDegrees;
+    }
     info.note = "sample " + context_.sample_name + " " + config_.name().substr(0, 16) +
-                "; local grid: E = NED y, N = NED x, m";
+                (geo ? "; WGS 84 lon/lat, deg" : "; local grid: E = NED y, N = NED x, m");
     const double frequency_khz = spec_.signal().frequency_hz() / 1000.0;
     info.ping_period_s = static_cast<float>(1.0 / config_.rate_hz());
     for (int side = 0; side < 2; ++side) {
@@ -216,10 +226,17 @@ class SideScanSampleLog : public SensorLog {
       ping.ping_number = static_cast<uint32_t>(i + 1);
       ping.unix_time_s = kDatasetEpochUnixS + 3600.0 * context_.sample_index + record.t_s;
       const Eigen::Vector3d p = ToEigen(record.X_WB.position_m());
-      ping.sensor_x = p.y();
-      ping.sensor_y = p.x();
-      ping.ship_x = p.y();
-      ping.ship_y = p.x();
+      if (geo) {
+        Eigen::Vector3d lat_lon_height = p;
+        geo->GeodeticFromNed(std::span<Eigen::Vector3d>(&lat_lon_height, 1));
+        ping.sensor_x = lat_lon_height.y();
+        ping.sensor_y = lat_lon_height.x();
+      } else {
+        ping.sensor_x = p.y();
+        ping.sensor_y = p.x();
+      }
+      ping.ship_x = ping.sensor_x;
+      ping.ship_y = ping.sensor_y;
       const RollPitchYaw rpy = RollPitchYawFromQuaternion(ToEigen(record.X_WB.orientation()));
       double heading_deg = rpy.yaw_rad * 180.0 / pi;
       if (heading_deg < 0.0) heading_deg += 360.0;

@@ -62,6 +62,7 @@ enum class WorldStage : uint64_t {
   kSurvey = 8,
   kObjects = 9,
   kWater = 10,
+  kBathymetryWindow = 11,
 };
 uint64_t StageSeed(uint64_t sample_seed, WorldStage stage);
 

@@ -165,8 +165,19 @@ GeneratedWorld GenerateWorld(const v1::DatasetConfig& config, const LoadedCatalo
                            terrain.bathymetry_files_size() - 1);
     const std::filesystem::path file(terrain.bathymetry_files(k));
     const std::string path = file.is_absolute() ? file.string() : (std::filesystem::path(config_dir) / file).string();
-    world.seabed = LoadBathymetryGrid(path, "terrain.bathymetry_files[" + std::to_string(k) + "]", terrain,
-                                      sample_seed, &world.terrain);
+    const std::string field = "terrain.bathymetry_files[" + std::to_string(k) + "]";
+    if (IsGdalBathymetry(path)) {
+      BathymetryWindowDraw window;
+      world.seabed = LoadBathymetryWindow(path, field, terrain, sample_seed, &window);
+      world.window = window;
+      world.terrain = TerrainDraw();
+      double sum_m = 0.0;
+      for (double depth_m : world.seabed.depth_m) sum_m += depth_m;
+      world.terrain.mean_depth_m = sum_m / static_cast<double>(world.seabed.depth_m.size());
+      DrawMaterialMap(terrain.materials(), sample_seed, &world.seabed, &world.terrain);
+    } else {
+      world.seabed = LoadBathymetryGrid(path, field, terrain, sample_seed, &world.terrain);
+    }
     // As the config names it, so world.json does not depend on where the config lies.
     world.terrain.bathymetry_file = terrain.bathymetry_files(k);
   } else {
@@ -212,6 +223,17 @@ std::string DescribeWorldJson(const GeneratedWorld& world) {
   Json terrain;
   terrain["source"] = draw.bathymetry_file.empty() ? "synthetic" : draw.bathymetry_file;
   terrain["frame"] = "NED, origin at the grid centre; grid northing = x, easting = y";
+  if (world.window) {
+    Json window;
+    window["crs"] = world.window->crs_name;
+    window["centre_crs"] = {world.window->centre_x, world.window->centre_y};
+    if (world.window->geo_origin) {
+      window["geo_origin"] = {{"lat_deg", world.window->geo_origin->lat_deg()},
+                              {"lon_deg", world.window->geo_origin->lon_deg()}};
+    }
+    window["attempts"] = world.window->attempts;
+    terrain["window"] = window;
+  }
   terrain["rows"] = seabed.rows;
   terrain["cols"] = seabed.cols;
   terrain["cell_size_m"] = seabed.cell_size_m;
@@ -378,9 +400,10 @@ void ValidateDatasetWorldConfig(const v1::DatasetConfig& config, const std::stri
   for (int k = 0; k < terrain.bathymetry_files_size(); ++k) {
     const std::string& file = terrain.bathymetry_files(k);
     const std::string extension = LowercaseExtension(file);
-    if (file.empty() || (extension != ".asc" && extension != ".png")) {
+    if (file.empty() || extension.empty()) {
       check.Fail("terrain.bathymetry_files[" + std::to_string(k) + "]",
-                 "'" + file + "' must be an ESRI ASCII grid (.asc) or a PNG heightmap (.png with .png.yaml)");
+                 "'" + file + "' must be an ESRI ASCII grid (.asc), a PNG heightmap (.png with .png.yaml) "
+                 "or a raster GDAL reads (.tif, .nc, .bag, ...; a window of terrain.size_m per sample)");
     }
   }
 

@@ -18,11 +18,13 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "bathyray/v1/dataset.pb.h"
 #include "bathyray/v1/scene.pb.h"
+#include "dynamics_client/dataset/bathymetry_window.h"
 #include "dynamics_client/dataset/object_catalogue.h"
 #include "dynamics_client/dataset/object_placement.h"
 #include "dynamics_client/dataset/seabed_grid.h"
@@ -48,6 +50,9 @@ struct GeneratedWorld {
   WaterDrawResult water;
   SeabedGrid seabed;
   TerrainDraw terrain;
+  // A window of a raster GDAL reads (bathymetry_window.h): where it was drawn, and the
+  // geographic origin of the world's NED frame when the raster has a CRS.
+  std::optional<BathymetryWindowDraw> window;
   uint64_t sample_seed = 0;
   uint32_t objects_requested = 0;
   uint32_t objects_dropped = 0;  // no room within kPlacementAttempts

@@ -600,7 +600,8 @@ TEST(WorldGeneratorTest, ConfigErrorsNameSourceFieldAndValue) {
       {"terrain: {ripples: {probability: 1.5}}\n", {"terrain.ripples.probability", "1.5"}},
       {"terrain: {slope: {slope_deg: {min: 10, max: 60}}}\n", {"terrain.slope.slope_deg", "60"}},
       {"terrain: {fractal: {octaves: 13}}\n", {"terrain.fractal.octaves", "13"}},
-      {"terrain: {bathymetry_files: [seabed.tif]}\n", {"terrain.bathymetry_files[0]", "seabed.tif"}},
+      // GeoTIFFs are read through GDAL now; a file without an extension is still refused.
+      {"terrain: {bathymetry_files: [seabed]}\n", {"terrain.bathymetry_files[0]", "seabed"}},
       {"objects: {burial_fraction: {min: 0.5, max: 1.5}}\n", {"objects.burial_fraction", "1.5"}},
       {"objects: {on_track_fraction: -0.1}\n", {"objects.on_track_fraction", "-0.1"}},
       {"objects: {classes: [{class_name: box, weight: -1}]}\n", {"objects.classes[0].weight", "-1"}},
