@@ -17,6 +17,10 @@
 
 namespace bathyray {
 
+// Renderers trace and use their rays in blocks of about this many (a multiple of 16), so
+// that the hits of a block are still in cache when they are summed.
+inline constexpr size_t kRaysPerTraceBlock = 2048;
+
 struct AcousticHit {
   bool hit = false;
   double range_m = 0.0;       // c_nominal * one-way travel time

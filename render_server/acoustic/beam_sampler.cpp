@@ -32,20 +32,4 @@ BeamSampler::BeamSampler(const BeamPattern& pattern) : extent_rad_(RayExtentRad(
   }
 }
 
-double BeamSampler::TwoWayGain(double off_axis_rad) const {
-  if (!(extent_rad_ > 0.0) || !(std::abs(off_axis_rad) <= extent_rad_)) return 0.0;
-  const double x = (off_axis_rad + extent_rad_) / (2.0 * extent_rad_) * (kPoints - 1);
-  const int i = std::min(static_cast<int>(x), kPoints - 2);
-  const double f = x - i;
-  return gain_[i] + f * (gain_[i + 1] - gain_[i]);
-}
-
-double BeamSampler::Sample(double u) const {
-  if (!(integral_rad_ > 0.0)) return 0.0;
-  const double x = std::clamp(u, 0.0, 1.0) * (kInversePoints - 1);
-  const int i = std::min(static_cast<int>(x), kInversePoints - 2);
-  const double f = x - i;
-  return inverse_[i] + f * (inverse_[i + 1] - inverse_[i]);
-}
-
 }  // namespace bathyray

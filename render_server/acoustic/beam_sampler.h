@@ -4,7 +4,9 @@
 // on the weak edges of the beam than with uniform sampling, for the same estimate.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "render_server/acoustic/beam_pattern.h"
 
@@ -18,10 +20,23 @@ class BeamSampler {
 
   // Off-axis angle, radians, for u in [0, 1): the inverse CDF, tabulated at evenly
   // spaced u and interpolated linearly, so a draw costs O(1) per ray.
-  double Sample(double u) const;
+  // Inline: it runs once or twice per ray.
+  double Sample(double u) const {
+    if (!(integral_rad_ > 0.0)) return 0.0;
+    const double x = std::clamp(u, 0.0, 1.0) * (kInversePoints - 1);
+    const int i = std::min(static_cast<int>(x), kInversePoints - 2);
+    const double f = x - i;
+    return inverse_[i] + f * (inverse_[i + 1] - inverse_[i]);
+  }
   // Two-way intensity gain at theta (linear, 1 on axis), interpolated from the table;
   // 0 beyond the extent.
-  double TwoWayGain(double off_axis_rad) const;
+  double TwoWayGain(double off_axis_rad) const {
+    if (!(extent_rad_ > 0.0) || !(std::abs(off_axis_rad) <= extent_rad_)) return 0.0;
+    const double x = (off_axis_rad + extent_rad_) / (2.0 * extent_rad_) * (kPoints - 1);
+    const int i = std::min(static_cast<int>(x), kPoints - 2);
+    const double f = x - i;
+    return gain_[i] + f * (gain_[i + 1] - gain_[i]);
+  }
   // Integral of the two-way intensity gain over the extent, radians.
   double integral_rad() const { return integral_rad_; }
   double extent_rad() const { return extent_rad_; }

@@ -83,9 +83,10 @@ void RenderEchoSounder(const Scene& scene, const RigidTransform& X_WB,
   ToProto(X_WS, result->mutable_sensor_pose_ned());
 
   const double peak = *std::max_element(scratch->energy.begin(), scratch->energy.end());
-  result->mutable_envelope()->Reserve(static_cast<int>(bins));
-  for (double e : scratch->energy) {
-    result->add_envelope(peak > 0.0 ? static_cast<float>(e / peak) : 0.0f);
+  result->mutable_envelope()->Resize(static_cast<int>(bins), 0.0f);
+  if (peak > 0.0) {
+    float* const envelope = result->mutable_envelope()->mutable_data();
+    for (uint32_t k = 0; k < bins; ++k) envelope[k] = static_cast<float>(scratch->energy[k] / peak);
   }
 
   if (!first.hit()) {

@@ -21,15 +21,72 @@ Eigen::Vector3d BeamDirection_S(double psi_rad, double chi_rad) {
 }
 
 // The same for psi = beam + across, from the beam's own sine and cosine (angle
-// addition), so that only the small off-axis angles need trigonometry.
+// addition), so that only the small off-axis angles need trigonometry; *cos_chi gets
+// cos(chi) for the ray's solid angle.
 Eigen::Vector3d BeamDirection_S(double sin_beam, double cos_beam, double across_rad,
-                                double chi_rad) {
+                                double chi_rad, double* cos_chi_out) {
   double sin_a, cos_a, sin_chi, cos_chi;
   SinCos(across_rad, &sin_a, &cos_a);
   SinCos(chi_rad, &sin_chi, &cos_chi);
   const double cos_psi = cos_beam * cos_a - sin_beam * sin_a;
   const double sin_psi = sin_beam * cos_a + cos_beam * sin_a;
+  *cos_chi_out = cos_chi;
   return Eigen::Vector3d(cos_chi * cos_psi, cos_chi * sin_psi, sin_chi);
+}
+
+// Beam b's detection from its traced rays: s->hits holds the rays of the block that
+// starts at ray first (the beam's ray j is s->hits[b * m + j - first]).
+void BeamDetection(const MultibeamParams& params, const SonarSignal& signal,
+                   const EchoEnergy& energy, double weight_sr, uint32_t b, size_t first,
+                   MultibeamScratch* s, const std::optional<LocalTangentFrame>& frame,
+                   const Eigen::Vector3d& p_WS, const Eigen::Matrix3d& R_WS,
+                   const RigidTransform& X_BW, v1::MultibeamBeam* beam) {
+  const uint32_t m = params.rays_per_beam;
+  const uint32_t bins = params.bin_count();
+  const double psi = MultibeamBeamAngle(params, b);
+  beam->set_angle_rad(psi);
+  double sum_intensity = 0.0, sum_range = 0.0, strongest = 0.0;
+  uint32_t hit_count = 0;
+  const size_t beam_first = static_cast<size_t>(b) * m;
+  const AcousticHit* const hits = s->hits.data() + (beam_first - first);
+  const double* const cos_along = s->cos_along.data() + beam_first;
+  for (uint32_t j = 0; j < m; ++j) {
+    const AcousticHit& hit = hits[j];
+    if (!hit.hit || hit.range_m >= params.max_range_m) continue;
+    ++hit_count;
+    if (j == 0) continue;
+    // The beam pattern is in the sampling: unit gain here.
+    const double intensity = energy.Intensity(hit.path_length_m, hit.sin_grazing,
+                                              weight_sr * cos_along[j], 1.0, hit.geometry_index);
+    const auto bin = static_cast<uint32_t>(hit.range_m / params.range_resolution_m);
+    if (params.water_column && bin < bins) {
+      s->intensity[static_cast<size_t>(b) * bins + bin] += intensity;
+    }
+    sum_intensity += intensity;
+    sum_range += intensity * hit.range_m;
+    if (intensity > strongest) {
+      strongest = intensity;
+      beam->set_object_id(hit.object_id);
+    }
+  }
+  const AcousticHit& axis = hits[0];
+  const bool axis_ok = axis.hit && axis.range_m < params.max_range_m;
+  if (!axis_ok && !(sum_intensity > 0.0)) {
+    beam->set_valid(false);
+    beam->set_quality(0);
+    return;
+  }
+  const double range_m = axis_ok ? axis.range_m : sum_range / sum_intensity;
+  const Eigen::Vector3d point_W =
+      axis_ok ? axis.point_W : p_WS + range_m * (R_WS * BeamDirection_S(psi, 0.0));
+  beam->set_range_m(range_m);
+  beam->set_two_way_travel_time_s(2.0 * range_m / signal.sound_speed_mps);
+  SetNedArray(point_W, beam->mutable_point_ned_m());
+  if (frame) SetGeoPosition(*frame, point_W, beam->mutable_point_geo());
+  SetNedArray(X_BW * point_W, beam->mutable_point_body_m());
+  beam->set_intensity_db(static_cast<float>(IntensityToDb(sum_intensity)));
+  beam->set_valid(true);
+  beam->set_quality(hit_count == m ? 3 : (2 * hit_count >= m ? 2 : 1));
 }
 
 }  // namespace
@@ -98,77 +155,42 @@ void RenderMultibeam(const Scene& scene, const RigidTransform& X_WB, const Multi
                            params.across_track_sampler.integral_rad() / (m - 1);
   const size_t total = static_cast<size_t>(beams) * m;
   s->directions_W.resize(total);
-  s->off_axis_along_rad.resize(total);
-  for (uint32_t b = 0; b < beams; ++b) {
-    const double psi = MultibeamBeamAngle(params, b);
-    const double sin_beam = std::sin(psi), cos_beam = std::cos(psi);
-    for (uint32_t j = 0; j < m; ++j) {
-      const size_t i = static_cast<size_t>(b) * m + j;
-      // Ray 0 on the axis; the others stratified across the beam, jittered.
-      const double across =
-          j == 0 ? 0.0
-                 : params.across_track_sampler.Sample(((j - 1) + rng.NextUniform()) / (m - 1));
-      const double along = j == 0 ? 0.0 : params.along_track_sampler.Sample(rng.NextUniform());
-      s->off_axis_along_rad[i] = along;
-      s->directions_W[i] =
-          (R_WS * BeamDirection_S(sin_beam, cos_beam, across, along)).cast<float>();
-    }
-  }
-  s->hits.resize(total);
-  TraceAcousticRays(scene.bvh(), signal, p_WS, s->directions_W, params.max_range_m, &s->rays, s->hits);
-  result->set_rays_traced(total);
-
+  s->cos_along.resize(total);
   const EchoEnergy energy(signal, s->materials, &s->mu_linear);
   // The beam x range grid only when the water column is asked for (it is large).
   s->intensity.assign(params.water_column ? static_cast<size_t>(beams) * bins : 0, 0.0);
   const RigidTransform X_BW = X_WB.inverse();
-  for (uint32_t b = 0; b < beams; ++b) {
-    v1::MultibeamBeam* beam = result->add_beams();
-    const double psi = MultibeamBeamAngle(params, b);
-    beam->set_angle_rad(psi);
-    double sum_intensity = 0.0, sum_range = 0.0, strongest = 0.0;
-    uint32_t hit_count = 0;
-    for (uint32_t j = 0; j < m; ++j) {
-      const size_t i = static_cast<size_t>(b) * m + j;
-      const AcousticHit& hit = s->hits[i];
-      if (!hit.hit || hit.range_m >= params.max_range_m) continue;
-      ++hit_count;
-      if (j == 0) continue;
-      // The beam pattern is in the sampling: unit gain here.
-      const double intensity =
-          energy.Intensity(hit.path_length_m, hit.sin_grazing,
-                           weight_sr * std::cos(s->off_axis_along_rad[i]), 1.0, hit.geometry_index);
-      const auto bin = static_cast<uint32_t>(hit.range_m / params.range_resolution_m);
-      if (params.water_column && bin < bins) {
-        s->intensity[static_cast<size_t>(b) * bins + bin] += intensity;
-      }
-      sum_intensity += intensity;
-      sum_range += intensity * hit.range_m;
-      if (intensity > strongest) {
-        strongest = intensity;
-        beam->set_object_id(hit.object_id);
+  // Whole beams in blocks of about kRaysPerTraceBlock rays, generated, traced and summed
+  // while their rays are in cache; the draws keep the order of one pass over all rays.
+  const uint32_t beams_per_block = std::max<uint32_t>(1, static_cast<uint32_t>(kRaysPerTraceBlock / m));
+  s->hits.resize(std::min(total, static_cast<size_t>(beams_per_block) * m));
+  for (uint32_t b0 = 0; b0 < beams; b0 += beams_per_block) {
+    const uint32_t b1 = std::min(beams, b0 + beams_per_block);
+    for (uint32_t b = b0; b < b1; ++b) {
+      const double psi = MultibeamBeamAngle(params, b);
+      const double sin_beam = std::sin(psi), cos_beam = std::cos(psi);
+      for (uint32_t j = 0; j < m; ++j) {
+        const size_t i = static_cast<size_t>(b) * m + j;
+        // Ray 0 on the axis; the others stratified across the beam, jittered.
+        const double across =
+            j == 0 ? 0.0
+                   : params.across_track_sampler.Sample(((j - 1) + rng.NextUniform()) / (m - 1));
+        const double along = j == 0 ? 0.0 : params.along_track_sampler.Sample(rng.NextUniform());
+        s->directions_W[i] =
+            (R_WS * BeamDirection_S(sin_beam, cos_beam, across, along, &s->cos_along[i])).cast<float>();
       }
     }
-    const AcousticHit& axis = s->hits[static_cast<size_t>(b) * m];
-    const bool axis_ok = axis.hit && axis.range_m < params.max_range_m;
-    if (!axis_ok && !(sum_intensity > 0.0)) {
-      beam->set_valid(false);
-      beam->set_quality(0);
-      continue;
+    const size_t first = static_cast<size_t>(b0) * m;
+    const size_t count = static_cast<size_t>(b1 - b0) * m;
+    TraceAcousticRays(scene.bvh(), signal, p_WS,
+                      std::span<const Eigen::Vector3f>(s->directions_W).subspan(first, count),
+                      params.max_range_m, &s->rays, std::span<AcousticHit>(s->hits).first(count));
+    for (uint32_t b = b0; b < b1; ++b) {
+      BeamDetection(params, signal, energy, weight_sr, b, first, s, frame, p_WS, R_WS, X_BW,
+                    result->add_beams());
     }
-    const double range_m = axis_ok ? axis.range_m : sum_range / sum_intensity;
-    const Eigen::Vector3d point_W =
-        axis_ok ? axis.point_W
-                : p_WS + range_m * (R_WS * BeamDirection_S(psi, 0.0));
-    beam->set_range_m(range_m);
-    beam->set_two_way_travel_time_s(2.0 * range_m / signal.sound_speed_mps);
-    SetNedArray(point_W, beam->mutable_point_ned_m());
-    if (frame) SetGeoPosition(*frame, point_W, beam->mutable_point_geo());
-    SetNedArray(X_BW * point_W, beam->mutable_point_body_m());
-    beam->set_intensity_db(static_cast<float>(IntensityToDb(sum_intensity)));
-    beam->set_valid(true);
-    beam->set_quality(hit_count == m ? 3 : (2 * hit_count >= m ? 2 : 1));
   }
+  result->set_rays_traced(total);
 
   result->set_bin_count(bins);
   result->set_bin_size_m(params.range_resolution_m);

@@ -52,7 +52,7 @@ double MultibeamBeamAngle(const MultibeamParams& params, uint32_t beam);
 
 struct MultibeamScratch {
   std::vector<Eigen::Vector3f> directions_W;
-  std::vector<double> off_axis_along_rad;
+  std::vector<double> cos_along;  // cos of each ray's along-track angle
   std::vector<AcousticHit> hits;
   std::vector<double> intensity;  // beams x bins
   std::vector<SeabedMaterial> materials;

@@ -94,7 +94,11 @@ Code QuantiseLinearDb(double level_db, const Quantisation& q) {
   // A degenerate span is a threshold at max_db rather than a division by zero.
   const double x = span_db > 0.0 ? (level_db - q.min_db) / span_db
                                  : (level_db >= q.max_db ? 1.0 : 0.0);
-  return static_cast<Code>(std::lround(std::clamp(x, 0.0, 1.0) * kFullScale));
+  // Round half away from zero (std::lround) of y >= 0, without the library call: y - t is
+  // exact for the integer t = trunc(y) <= y.
+  const double y = std::clamp(x, 0.0, 1.0) * kFullScale;
+  const auto t = static_cast<int64_t>(y);
+  return static_cast<Code>(t + (y - static_cast<double>(t) >= 0.5 ? 1 : 0));
 }
 
 }  // namespace internal

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <vector>
 
 #include "proto/checks.h"
 #include "render_server/acoustic/speckle.h"
@@ -58,6 +59,30 @@ std::optional<BeamShape> BeamShapeOf(v1::BeamPatternSpec::Shape shape) {
 // tvg names the law, empty meaning off; nullopt for any other text.
 std::optional<TvgMode> TvgModeOf(const v1::SonarSignalSpec& spec) {
   return spec.tvg().empty() ? TvgMode::kOff : ParseTvgMode(spec.tvg());
+}
+
+// TvgGainDb at the centres of bins 0 .. bins - 1 of bin_m, from a per-thread table
+// rebuilt when the settings change.
+const double* TvgTable(TvgMode mode, double bin_m, double absorption_db_per_m, int bins) {
+  struct Table {
+    TvgMode mode = TvgMode::kOff;
+    double bin_m = 0.0;
+    double absorption_db_per_m = 0.0;
+    std::vector<double> gain_db;
+  };
+  thread_local Table table;
+  if (table.mode != mode || table.bin_m != bin_m ||
+      table.absorption_db_per_m != absorption_db_per_m ||
+      table.gain_db.size() != static_cast<size_t>(bins)) {
+    table.mode = mode;
+    table.bin_m = bin_m;
+    table.absorption_db_per_m = absorption_db_per_m;
+    table.gain_db.resize(static_cast<size_t>(bins));
+    for (int k = 0; k < bins; ++k) {
+      table.gain_db[k] = TvgGainDb(mode, (k + 0.5) * bin_m, absorption_db_per_m);
+    }
+  }
+  return table.gain_db.data();
 }
 
 }  // namespace
@@ -186,17 +211,21 @@ void FinishLevels(const SonarSignal& signal, std::span<const double> intensity, 
     }
     echoes = spread;
   }
+  // The TVG at every bin centre depends on the ping's settings only: kept per thread for
+  // as long as they repeat (the same values as evaluating it per bin).
+  const double* const tvg_db = TvgTable(signal.tvg, bin_m, signal.absorption_db_per_m, bins);
+  float* const levels = level_db->mutable_data();
+  uint32_t* const codes = quantised->mutable_data();
+  const bool eight_bit = signal.quantisation_bits == 8;
   for (int k = 0; k < bins; ++k) {
     double echo = echoes[k];
     if (signal.speckle && echo > 0.0) echo *= SpeckleIntensityFactor(*rng);
     // Ambient and electronic noise is itself a random (exponential) intensity.
     const double noise = noise_intensity * SpeckleIntensityFactor(*rng);
-    const double range_m = (k + 0.5) * bin_m;
-    const double level =
-        IntensityToDb(echo + noise) + TvgGainDb(signal.tvg, range_m, signal.absorption_db_per_m);
-    level_db->Set(k, static_cast<float>(level));
-    quantised->Set(k, signal.quantisation_bits == 8 ? QuantiseTo8Bit(level, signal.quantisation)
-                                                    : QuantiseTo16Bit(level, signal.quantisation));
+    const double level = IntensityToDb(echo + noise) + tvg_db[k];
+    levels[k] = static_cast<float>(level);
+    codes[k] = eight_bit ? QuantiseTo8Bit(level, signal.quantisation)
+                         : QuantiseTo16Bit(level, signal.quantisation);
   }
 }
 
