@@ -25,6 +25,7 @@ class EchoEnergy {
              std::vector<double>* mu_linear)
       : source_intensity_(DbToIntensity(signal.source_level_db)),
         absorption_per_m_(2.0 * signal.absorption_db_per_m * std::log(10.0) / 10.0),
+        min_sin_grazing_(std::sin(kMinGrazingAngleRad)),
         mu_(mu_linear) {
     mu_linear->clear();
     for (SeabedMaterial m : materials) {
@@ -37,9 +38,8 @@ class EchoEnergy {
   // solid_angle_sr and linear two-way beam gain gain.
   double Intensity(double path_m, double sin_grazing, double solid_angle_sr, double gain,
                    uint32_t geometry) const {
-    static const double kMinSinGrazing = std::sin(kMinGrazingAngleRad);
     const double r = std::max(path_m, kMinSonarRangeM);
-    const double s = std::clamp(sin_grazing, kMinSinGrazing, 1.0);
+    const double s = std::clamp(sin_grazing, min_sin_grazing_, 1.0);
     return source_intensity_ * (*mu_)[geometry] * solid_angle_sr * gain * s *
            std::exp(-absorption_per_m_ * r) / (r * r);
   }
@@ -47,6 +47,7 @@ class EchoEnergy {
  private:
   double source_intensity_;
   double absorption_per_m_;
+  double min_sin_grazing_;
   const std::vector<double>* mu_;
 };
 

@@ -169,15 +169,17 @@ void RenderMultibeam(const Scene& scene, const RigidTransform& X_WB, const Multi
     for (uint32_t b = b0; b < b1; ++b) {
       const double psi = MultibeamBeamAngle(params, b);
       const double sin_beam = std::sin(psi), cos_beam = std::cos(psi);
-      for (uint32_t j = 0; j < m; ++j) {
-        const size_t i = static_cast<size_t>(b) * m + j;
-        // Ray 0 on the axis; the others stratified across the beam, jittered.
+      // Ray 0 on the axis; the others stratified across the beam, jittered.
+      const size_t i0 = static_cast<size_t>(b) * m;
+      s->directions_W[i0] =
+          (R_WS * BeamDirection_S(sin_beam, cos_beam, 0.0, 0.0, &s->cos_along[i0])).cast<float>();
+      for (uint32_t j = 1; j < m; ++j) {
         const double across =
-            j == 0 ? 0.0
-                   : params.across_track_sampler.Sample(((j - 1) + rng.NextUniform()) / (m - 1));
-        const double along = j == 0 ? 0.0 : params.along_track_sampler.Sample(rng.NextUniform());
-        s->directions_W[i] =
-            (R_WS * BeamDirection_S(sin_beam, cos_beam, across, along, &s->cos_along[i])).cast<float>();
+            params.across_track_sampler.Sample(((j - 1) + rng.NextUniform()) / (m - 1));
+        const double along = params.along_track_sampler.Sample(rng.NextUniform());
+        s->directions_W[i0 + j] =
+            (R_WS * BeamDirection_S(sin_beam, cos_beam, across, along, &s->cos_along[i0 + j]))
+                .cast<float>();
       }
     }
     const size_t first = static_cast<size_t>(b0) * m;

@@ -10,8 +10,6 @@ double NextUniformOpenZero(SplitMix64& rng) { return 1.0 - rng.NextUniform(); }
 
 }  // namespace
 
-double SpeckleIntensityFactor(SplitMix64& rng) { return -std::log(NextUniformOpenZero(rng)); }
-
 double RayleighAmplitude(SplitMix64& rng, double sigma) {
   return sigma * std::sqrt(-2.0 * std::log(NextUniformOpenZero(rng)));
 }

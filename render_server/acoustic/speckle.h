@@ -9,12 +9,16 @@
 // throws or allocates.
 #pragma once
 
+#include <cmath>
+
 #include "proto/random.h"
 
 namespace bathyray {
 
-// Exponential with unit mean: -ln(u), u uniform in (0, 1]. Finite (at most 36.8).
-double SpeckleIntensityFactor(SplitMix64& rng);
+// Exponential with unit mean: -ln(u), u uniform in (0, 1] (one minus NextUniform, which
+// is in [0, 1), so the logarithm never sees 0). Finite (at most 36.8). Inline: every
+// range bin of every ping draws it.
+inline double SpeckleIntensityFactor(SplitMix64& rng) { return -std::log(1.0 - rng.NextUniform()); }
 
 // Rayleigh with scale sigma (mode sigma, mean sigma sqrt(pi/2), mean square 2 sigma^2):
 // sigma sqrt(-2 ln(u)), u uniform in (0, 1]. sigma >= 0. With sigma = 1/sqrt(2) its square
