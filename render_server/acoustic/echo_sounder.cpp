@@ -60,6 +60,8 @@ void RenderEchoSounder(const Scene& scene, const RigidTransform& X_WB,
   RayHit first;
   Eigen::Vector3f first_direction_W = Eigen::Vector3f::Zero();
   uint32_t rays_hit = 0;
+  // The bins the rays reached are [bin_lo, bin_hi); every other bin stays 0.
+  uint32_t bin_lo = bins, bin_hi = 0;
   for (size_t i = 0; i < scratch->hits.size(); ++i) {
     const RayHit& hit = scratch->hits[i];
     if (!hit.hit()) continue;
@@ -72,7 +74,11 @@ void RenderEchoSounder(const Scene& scene, const RigidTransform& X_WB,
     const double range_m = hit.distance_m;
     const double cos_incidence = std::abs(static_cast<double>(hit.normal_W.dot(direction_W)));
     const auto bin = static_cast<uint32_t>(range_m / params.range_resolution_m);
-    if (bin < bins && range_m > 0.0) scratch->energy[bin] += cos_incidence / (range_m * range_m);
+    if (bin < bins && range_m > 0.0) {
+      scratch->energy[bin] += cos_incidence / (range_m * range_m);
+      bin_lo = std::min(bin_lo, bin);
+      bin_hi = std::max(bin_hi, bin + 1);
+    }
   }
 
   result->Clear();
@@ -82,11 +88,19 @@ void RenderEchoSounder(const Scene& scene, const RigidTransform& X_WB,
   result->set_rays_hit(rays_hit);
   ToProto(X_WS, result->mutable_sensor_pose_ned());
 
-  const double peak = *std::max_element(scratch->energy.begin(), scratch->energy.end());
+  const double* const energy = scratch->energy.data();
+  // std::max_element's scan over all bins, visiting only the reached ones.
+  double peak = 0.0;
+  if (bins > 0) {
+    peak = bin_lo > 0 ? 0.0 : energy[0];
+    for (uint32_t k = std::max(bin_lo, 1u); k < bin_hi; ++k) {
+      if (peak < energy[k]) peak = energy[k];
+    }
+  }
   result->mutable_envelope()->Resize(static_cast<int>(bins), 0.0f);
   if (peak > 0.0) {
     float* const envelope = result->mutable_envelope()->mutable_data();
-    for (uint32_t k = 0; k < bins; ++k) envelope[k] = static_cast<float>(scratch->energy[k] / peak);
+    for (uint32_t k = bin_lo; k < bin_hi; ++k) envelope[k] = static_cast<float>(energy[k] / peak);
   }
 
   if (!first.hit()) {
