@@ -58,9 +58,9 @@ void BeamDetection(const MultibeamParams& params, const SonarSignal& signal,
     // The beam pattern is in the sampling: unit gain here.
     const double intensity = energy.Intensity(hit.path_length_m, hit.sin_grazing,
                                               weight_sr * cos_along[j], 1.0, hit.geometry_index);
-    const auto bin = static_cast<uint32_t>(hit.range_m / params.range_resolution_m);
-    if (params.water_column && bin < bins) {
-      s->intensity[static_cast<size_t>(b) * bins + bin] += intensity;
+    if (params.water_column) {
+      const auto bin = static_cast<uint32_t>(hit.range_m / params.range_resolution_m);
+      if (bin < bins) s->intensity[static_cast<size_t>(b) * bins + bin] += intensity;
     }
     sum_intensity += intensity;
     sum_range += intensity * hit.range_m;
