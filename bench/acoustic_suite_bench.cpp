@@ -1,13 +1,15 @@
 // The benchmark suite's acoustic workloads (bench_suite.h) with our renderers and with
 // their ceiling, bare Embree rtcIntersect16 of the same rays through the same BVH, on
 // every terrain size and thread count; plus the scene build (Embree BVH) time and the
-// resident memory it adds, per terrain size.
+// resident memory it adds, per terrain size. embree_fresh: bare Embree over eight pings'
+// rays in rotation (fresh rays every ping, as the renderers trace), in the raw JSON only.
 //
 // Run by scripts/bench.sh; flags after Google Benchmark's: --cells=501,1001,2001
 // --threads=1,2 --build_repetitions=3. One iteration is one ping (real time), so the
 // rate is pings/s summed over threads.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <tuple>
 #include <iostream>
@@ -107,6 +109,36 @@ void BareEmbreePing(benchmark::State& state, const Workload& w, int cells) {
   SetPingCounters(state, rays.ray_count(), cells);
 }
 
+// Bare Embree on the rays of kFreshPings pings (seeds 1..kFreshPings) in rotation, as a
+// renderer traces fresh seed-jittered rays every ping, whereas BareEmbreePing repeats one
+// ping's rays (which the CPU's caches and branch predictors learn). Raw JSON only: the
+// report's ratios stay against BareEmbreePing.
+constexpr int kFreshPings = 8;
+
+void BareEmbreeFreshPing(benchmark::State& state, const Workload& w, int cells) {
+  const Scene& scene = Scenes().Get(cells);
+  std::vector<PingRays> pings;
+  for (int k = 0; k < kFreshPings; ++k) {
+    pings.push_back(MakePingRays(scene, SuitePose(cells), w, static_cast<uint64_t>(k) + 1));
+  }
+  size_t most = 0;
+  for (const PingRays& p : pings) most = std::max(most, p.ray_count());
+  std::vector<RayHit> hits(most);
+  size_t ping = 0;
+  for (auto _ : state) {
+    const PingRays& rays = pings[ping];
+    ping = (ping + 1) % pings.size();
+    size_t offset = 0;
+    for (const RayFan& fan : rays.fans) {
+      scene.bvh().IntersectFan(fan.origin_W, fan.directions_W, fan.max_range_m,
+                               std::span<RayHit>(hits).subspan(offset, fan.directions_W.size()));
+      offset += fan.directions_W.size();
+    }
+    benchmark::DoNotOptimize(hits.data());
+  }
+  SetPingCounters(state, pings[0].ray_count(), cells);
+}
+
 void RegisterAll(const SuiteFlags& flags) {
   for (int cells : flags.cells) {
     benchmark::RegisterBenchmark(BenchName("build", "embree", cells).c_str(), BuildScene, cells)
@@ -124,6 +156,10 @@ void RegisterAll(const SuiteFlags& flags) {
         b->UseRealTime()->Unit(benchmark::kMicrosecond);
         for (int t : flags.threads) b->Threads(t);
       }
+      auto* fresh = benchmark::RegisterBenchmark(BenchName(w.name, "embree_fresh", cells).c_str(),
+                                                 BareEmbreeFreshPing, w, cells);
+      fresh->UseRealTime()->Unit(benchmark::kMicrosecond);
+      for (int t : flags.threads) fresh->Threads(t);
     }
   }
 }

@@ -245,7 +245,8 @@ struct RayFan {
   float max_range_m = 0.0f;
 };
 
-// The rays of one ping (seed 1) as our renderer generates them: the baselines trace these.
+// The rays of one ping (seed 1 unless given) as our renderer generates them: the
+// baselines trace these.
 // beam_count and range_resolution_m tell the raster baseline how to form beams and bins.
 struct PingRays {
   std::vector<RayFan> fans;
@@ -259,12 +260,13 @@ struct PingRays {
   }
 };
 
-inline PingRays MakePingRays(const Scene& scene, const RigidTransform& X_WB, const Workload& w) {
+inline PingRays MakePingRays(const Scene& scene, const RigidTransform& X_WB, const Workload& w,
+                             uint64_t seed = 1) {
   PingRays out;
   PingRenderer renderer(w);
   switch (w.kind) {
     case Workload::kEcho: {
-      renderer.Render(scene, X_WB, 1);
+      renderer.Render(scene, X_WB, seed);
       const EchoSounderParams p = EchoCase(w);
       out.fans.push_back({(X_WB * p.X_BS).translation().cast<float>(),
                           renderer.echo_scratch().directions_W, static_cast<float>(p.max_range_m)});
@@ -277,7 +279,7 @@ inline PingRays MakePingRays(const Scene& scene, const RigidTransform& X_WB, con
       const SideScanParams p = SideScanCase(w);
       for (const SideScanChannelParams& channel : {p.port, p.starboard}) {
         renderer.mutable_side_scan()->starboard = channel;
-        renderer.Render(scene, X_WB, 1);
+        renderer.Render(scene, X_WB, seed);
         out.fans.push_back(
             {ToEigen(renderer.side_scan_result().starboard_pose_ned().position_m()).cast<float>(),
              renderer.side_scan_scratch().directions_W, static_cast<float>(p.max_range_m)});
@@ -286,7 +288,7 @@ inline PingRays MakePingRays(const Scene& scene, const RigidTransform& X_WB, con
       break;
     }
     case Workload::kMultibeam: {
-      renderer.Render(scene, X_WB, 1);
+      renderer.Render(scene, X_WB, seed);
       const MultibeamParams p = MultibeamCase(w);
       out.fans.push_back(
           {ToEigen(renderer.multibeam_result().sensor_pose_ned().position_m()).cast<float>(),
