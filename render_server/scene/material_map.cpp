@@ -6,6 +6,7 @@
 #include "render_server/scene/esri_ascii_grid.h"
 #include "render_server/scene/scene_builder.h"
 #include "render_server/scene/scene_error.h"
+#include "proto/geodesy.h"
 #include "proto/number_text.h"
 #include "proto/text_scan.h"
 
@@ -80,8 +81,38 @@ int MaterialClassAt(const MaterialMap& map, double northing_m, double easting_m)
                            static_cast<size_t>(col)];
 }
 
+namespace {
+
+Eigen::Vector3d CentroidOf(const TriangleMesh& mesh, size_t t) {
+  Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
+  for (uint32_t v : mesh.triangles[t]) centroid_W += mesh.vertices_m[v].cast<double>();
+  return centroid_W / 3.0;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> CentroidsInGrid(const TriangleMesh& seabed_W, const GridPlacement& placement) {
+  std::vector<Eigen::Vector2d> centroids(seabed_W.triangles.size());
+  for (size_t t = 0; t < centroids.size(); ++t) {
+    const Eigen::Vector3d c = CentroidOf(seabed_W, t);
+    centroids[t] = Eigen::Vector2d(c.x() + placement.origin_northing_m, c.y() + placement.origin_easting_m);
+  }
+  return centroids;
+}
+
+std::vector<Eigen::Vector2d> CentroidsInCrs(const TriangleMesh& seabed_W, const std::string& crs_wkt,
+                                            const v1::GeoPoint& geo_origin) {
+  std::vector<Eigen::Vector3d> points(seabed_W.triangles.size());
+  for (size_t t = 0; t < points.size(); ++t) points[t] = CentroidOf(seabed_W, t);
+  LocalTangentFrame(geo_origin).GeodeticFromNed(points);
+  CrsToWgs84(crs_wkt).Invert(points);
+  std::vector<Eigen::Vector2d> centroids(points.size());
+  for (size_t t = 0; t < points.size(); ++t) centroids[t] = Eigen::Vector2d(points[t].y(), points[t].x());
+  return centroids;
+}
+
 std::vector<SceneMesh> SplitSeabedByMaterial(const TriangleMesh& seabed_W, const MaterialMap& map,
-                                             const GridPlacement& placement,
+                                             std::span<const Eigen::Vector2d> centroids_grid_NE,
                                              const std::vector<std::string>& class_materials,
                                              std::string_view default_material,
                                              std::string_view terrain_name) {
@@ -97,11 +128,7 @@ std::vector<SceneMesh> SplitSeabedByMaterial(const TriangleMesh& seabed_W, const
   std::vector<int> group_of_triangle(triangle_count);
   std::vector<size_t> triangles_in_group(groups.size(), 0);
   for (size_t t = 0; t < triangle_count; ++t) {
-    Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();
-    for (uint32_t v : seabed_W.triangles[t]) centroid_W += seabed_W.vertices_m[v].cast<double>();
-    centroid_W /= 3.0;
-    const int k = MaterialClassAt(map, centroid_W.x() + placement.origin_northing_m,
-                                  centroid_W.y() + placement.origin_easting_m);
+    const int k = MaterialClassAt(map, centroids_grid_NE[t].x(), centroids_grid_NE[t].y());
     const int g = k == kNoMaterialClass ? default_group : group_of_class[static_cast<size_t>(k)];
     group_of_triangle[t] = g;
     ++triangles_in_group[static_cast<size_t>(g)];

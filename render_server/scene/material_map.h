@@ -12,7 +12,9 @@
 //
 // The centroid of a terrain triangle in NED (x, y) lies at grid northing
 // x + origin_northing_m, easting y + origin_easting_m (the terrain loader's placement,
-// elevation_grid.h). On a map with the terrain grid's own cells, the grid's NW-SW-NE
+// elevation_grid.h). On a georeferenced terrain the grid coordinates are the terrain's
+// CRS (easting = x or longitude, northing = y or latitude, in the CRS's units), and
+// centroids are taken there through the scene's frame (PROJ, proto/geodesy.h). On a map with the terrain grid's own cells, the grid's NW-SW-NE
 // triangle of quad (r, c) takes the class of cell (r, c) and its NE-SW-SE triangle that
 // of cell (r + 1, c + 1): the centroids lie a third of a cell inside those cells.
 //
@@ -20,10 +22,14 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "bathyray/v1/scene.pb.h"
 #include "proto/scene_upload.h"
 #include "render_server/scene/elevation_grid.h"
 #include "render_server/scene/scene.h"
@@ -74,10 +80,19 @@ int MaterialClassAt(const MaterialMap& map, double northing_m, double easting_m)
 // Meshes are ordered by the material's first appearance in class_materials, then
 // default_material; materials without triangles get no mesh.
 // Precondition: every code in map is < class_materials.size() (ParseMaterialMap checks).
+// centroids_grid_NE: each triangle's centroid in the map's grid coordinates (northing,
+// easting), from CentroidsInGrid or CentroidsInCrs.
 std::vector<SceneMesh> SplitSeabedByMaterial(const TriangleMesh& seabed_W, const MaterialMap& map,
-                                             const GridPlacement& placement,
+                                             std::span<const Eigen::Vector2d> centroids_grid_NE,
                                              const std::vector<std::string>& class_materials,
                                              std::string_view default_material,
                                              std::string_view terrain_name);
+
+// The (northing, easting) of every triangle's centroid of a terrain in local grid
+// coordinates (placement), or of a georeferenced one in its CRS (crs_wkt, W at
+// geo_origin; throws std::runtime_error when PROJ fails).
+std::vector<Eigen::Vector2d> CentroidsInGrid(const TriangleMesh& seabed_W, const GridPlacement& placement);
+std::vector<Eigen::Vector2d> CentroidsInCrs(const TriangleMesh& seabed_W, const std::string& crs_wkt,
+                                            const v1::GeoPoint& geo_origin);
 
 }  // namespace bathyray

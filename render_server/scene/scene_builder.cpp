@@ -95,16 +95,17 @@ std::shared_ptr<const Scene> BuildScene(const v1::SceneDescription& scene) {
     throw SceneInputError(terrain.file().name() + ": terrain has no triangles");
   }
   SceneGeoreference georeference{std::move(loaded.crs_wkt), loaded.geo_origin, std::move(loaded.warnings)};
-  if (terrain.has_material_map() && !georeference.crs_wkt.empty()) {
-    throw SceneInputError("scene.terrain.material_map " + Quoted(terrain.material_map().file().name()) +
-                          " is not supported with a georeferenced terrain (" + terrain.file().name() + ")");
-  }
   if (terrain.has_material_map()) {
     const v1::MaterialMap& map_spec = terrain.material_map();
     const MaterialMap map = ParseMaterialMap(map_spec.file().content(), map_spec.file().name(),
                                              map_spec.materials_size(), "scene.terrain.material_map.file");
+    // A georeferenced terrain's map is in its CRS (material_map.h).
+    const std::vector<Eigen::Vector2d> centroids =
+        georeference.crs_wkt.empty()
+            ? CentroidsInGrid(seabed.mesh_W, placement)
+            : CentroidsInCrs(seabed.mesh_W, georeference.crs_wkt, georeference.geo_origin);
     std::vector<SceneMesh> parts = SplitSeabedByMaterial(
-        seabed.mesh_W, map, placement,
+        seabed.mesh_W, map, centroids,
         std::vector<std::string>(map_spec.materials().begin(), map_spec.materials().end()),
         seabed.material, seabed.name);
     for (SceneMesh& part : parts) meshes.push_back(std::move(part));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "proto/number_text.h"
 #include "render_server/scene/embree_scene.h"
 #include "proto/geodesy.h"
+#include "render_server/scene/scene_builder.h"
 #include "render_server/scene/scene_error.h"
 #include "render_server/scene/scene_memory_estimate.h"
 #include "render_server/scene/scene_store.h"
@@ -271,6 +273,45 @@ TEST(GdalRasterTest, AnEchoOverEpsg4326AndOverUtmRangesTheSameAtTheSameLatLon) {
   // Both grids interpolate the same surface linearly; its curvature over a cell bounds
   // the difference (50 * 100 * dlat * dlon over 22 m x 16 m cells: < 2 cm).
   EXPECT_LT(max_difference_m, 0.02);
+}
+
+}  // namespace
+}  // namespace bathyray
+
+namespace bathyray {
+namespace {
+
+// A material map over a UTM raster is in UTM: 2 x 2 cells of 150 m over the plane's
+// 300 m square, sand west of easting 690150 and rock east of it. Every seabed triangle
+// goes to the material of the cell its centroid's UTM position falls in (W -> WGS 84 ->
+// UTM 31N through PROJ), so the split follows the grid's easting, not W's.
+TEST(GdalRasterMaterialTest, AMaterialMapOverAUtmRasterSplitsTheSeabedByUtmEasting) {
+  v1::SceneDescription scene = scene_test::SceneOfRaster("plane.tif", scene_test::UtmPlane(60, -30.0, 0.0, 0.0));
+  v1::MaterialMap* map = scene.mutable_terrain()->mutable_material_map();
+  map->mutable_file()->set_name("materials.asc");
+  map->mutable_file()->set_content("ncols 2\nnrows 2\nxllcorner 690000\nyllcorner 4796700\ncellsize 150\n0 1\n0 1\n");
+  map->add_materials("sand");
+  map->add_materials("rock");
+  const std::shared_ptr<const Scene> built = BuildScene(scene);
+  ASSERT_EQ(built->meshes().size(), 2u);
+  const CrsToWgs84 utm("EPSG:32631");
+  ASSERT_TRUE(built->georeferenced());
+  const LocalTangentFrame frame(built->info().geo_origin());
+  for (const SceneMesh& mesh : built->meshes()) {
+    ASSERT_TRUE(mesh.material == "sand" || mesh.material == "rock") << mesh.material;
+    EXPECT_GT(mesh.mesh_W.triangles.size(), 1000u);
+    for (const auto& triangle : mesh.mesh_W.triangles) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (uint32_t v : triangle) c += mesh.mesh_W.vertices_m[v].cast<double>() / 3.0;
+      frame.GeodeticFromNed(std::span<Eigen::Vector3d>(&c, 1));
+      utm.Invert(std::span<Eigen::Vector3d>(&c, 1));
+      if (mesh.material == "sand") {
+        ASSERT_LT(c.x(), 690150.0 + 1e-3);
+      } else {
+        ASSERT_GE(c.x(), 690150.0 - 1e-3);
+      }
+    }
+  }
 }
 
 }  // namespace
