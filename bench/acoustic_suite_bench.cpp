@@ -93,17 +93,22 @@ void OursPing(benchmark::State& state, const Workload& w, int cells) {
   SetPingCounters(state, rays, cells);
 }
 
+// Every fan of one ping's rays through the bare BVH, into hits.
+void TraceFans(const Scene& scene, const PingRays& rays, std::vector<RayHit>& hits) {
+  size_t offset = 0;
+  for (const RayFan& fan : rays.fans) {
+    scene.bvh().IntersectFan(fan.origin_W, fan.directions_W, fan.max_range_m,
+                             std::span<RayHit>(hits).subspan(offset, fan.directions_W.size()));
+    offset += fan.directions_W.size();
+  }
+}
+
 void BareEmbreePing(benchmark::State& state, const Workload& w, int cells) {
   const Scene& scene = Scenes().Get(cells);
   const PingRays rays = MakePingRays(scene, SuitePose(cells), w);
   std::vector<RayHit> hits(rays.ray_count());
   for (auto _ : state) {
-    size_t offset = 0;
-    for (const RayFan& fan : rays.fans) {
-      scene.bvh().IntersectFan(fan.origin_W, fan.directions_W, fan.max_range_m,
-                               std::span<RayHit>(hits).subspan(offset, fan.directions_W.size()));
-      offset += fan.directions_W.size();
-    }
+    TraceFans(scene, rays, hits);
     benchmark::DoNotOptimize(hits.data());
   }
   SetPingCounters(state, rays.ray_count(), cells);
@@ -128,12 +133,7 @@ void BareEmbreeFreshPing(benchmark::State& state, const Workload& w, int cells) 
   for (auto _ : state) {
     const PingRays& rays = pings[ping];
     ping = (ping + 1) % pings.size();
-    size_t offset = 0;
-    for (const RayFan& fan : rays.fans) {
-      scene.bvh().IntersectFan(fan.origin_W, fan.directions_W, fan.max_range_m,
-                               std::span<RayHit>(hits).subspan(offset, fan.directions_W.size()));
-      offset += fan.directions_W.size();
-    }
+    TraceFans(scene, rays, hits);
     benchmark::DoNotOptimize(hits.data());
   }
   SetPingCounters(state, pings[0].ray_count(), cells);
