@@ -2,6 +2,8 @@
 //   terrains: 501^2 vertices (0.5 M triangles) and 2001^2 (8 M), 0.5 m cells, rough seabed
 //   frames:   640 x 480 and 1280 x 960, an oblique forward view 8 m above the seabed
 //   stages:   render (cull, LOD, draw, finish), read-back, effects, encode (PNG, JPEG q90)
+//   exposure: exposed-* rows use CameraSpec.exposure (float target, auto-exposure, noise);
+//             exp+shadows adds lamp_shadows (one 1024^2 shadow map per lamp)
 //   baseline: the bare llvmpipe draw of the same mesh with a trivial shader, culled (same
 //             tiles and LOD as the water path) and with every triangle submitted
 //   threads:  two OSMesa contexts rendering in two threads of this process
@@ -40,7 +42,8 @@ std::shared_ptr<const Scene> Terrain(int n) {
   return bench::MakeTerrainScene(bench::MakeTerrainMesh(n), "bench" + std::to_string(n));
 }
 
-CameraParams Params(int width, int height, bool lamps, v1::ImageEncoding encoding) {
+CameraParams Params(int width, int height, bool lamps, v1::ImageEncoding encoding,
+                    bool exposure = false, bool shadows = false) {
   v1::CameraSpec spec;
   Eigen::Matrix3d R_BC;  // optical z = body x, x = body y, y = body z
   R_BC << 0, 0, 1, 1, 0, 0, 0, 1, 0;
@@ -52,6 +55,8 @@ CameraParams Params(int width, int height, bool lamps, v1::ImageEncoding encodin
   spec.set_far_m(60.0);
   spec.set_water_type("IB");
   spec.set_encoding(encoding);
+  if (exposure) spec.mutable_exposure()->set_mode(v1::EXPOSURE_MODE_AUTO);
+  spec.set_lamp_shadows(shadows);
   if (lamps) {
     for (double y : {-0.4, 0.4}) {
       v1::CameraLamp* lamp = spec.add_lamps();
@@ -163,6 +168,11 @@ void Run() {
       const Row bare_all = BareFrames(pool, *scene, n, sun_raw, false, std::min(frames, 10));
       const Row water = WaterFrames(pool, *scene, n, sun_raw, frames);
       const Row lamps = WaterFrames(pool, *scene, n, Params(w, h, true, v1::IMAGE_ENCODING_RAW), frames);
+      const Row exposed = WaterFrames(pool, *scene, n, Params(w, h, false, v1::IMAGE_ENCODING_RAW, true), frames);
+      const Row exposed_lamps =
+          WaterFrames(pool, *scene, n, Params(w, h, true, v1::IMAGE_ENCODING_RAW, true), frames);
+      const Row shadowed = WaterFrames(
+          pool, *scene, n, Params(w, h, true, v1::IMAGE_ENCODING_RAW, true, true), frames);
       const Row png = WaterFrames(pool, *scene, n, Params(w, h, false, v1::IMAGE_ENCODING_PNG), std::min(frames, 10));
       const Row jpeg = WaterFrames(pool, *scene, n, Params(w, h, false, v1::IMAGE_ENCODING_JPEG), frames);
       const double bare_s = bare.render + bare.readback;
@@ -175,6 +185,11 @@ void Run() {
       print("bare-culled", bare, bare_s);
       print("water-raw", water, water.render + water.readback + water.effects + water.encode);
       print("water+lamps", lamps, lamps.render + lamps.readback + lamps.effects + lamps.encode);
+      print("exposed-raw", exposed, exposed.render + exposed.readback + exposed.effects + exposed.encode);
+      print("exposed+lamps", exposed_lamps, exposed_lamps.render + exposed_lamps.readback +
+                                                exposed_lamps.effects + exposed_lamps.encode);
+      print("exp+shadows", shadowed,
+            shadowed.render + shadowed.readback + shadowed.effects + shadowed.encode);
       print("water-png", png, png.render + png.readback + png.effects + png.encode);
       print("water-jpeg90", jpeg, jpeg.render + jpeg.readback + jpeg.effects + jpeg.encode);
       std::printf("%-8s %-9s %-12s two contexts in two threads: %.1f fps raw (one: %.1f)\n", label,

@@ -4,8 +4,10 @@
 //   L = rho/pi (E_sun + sum E_lamp) exp(-c d) + sun veil + lamp veil,
 // with a procedural seabed texture, exposure gain and cos^4 vignetting.
 // Outputs: colour (DN / 255), depth along the optical axis (m), object id.
-// The renderer defines LAMP_COUNT (0..8), VIGNETTING (0/1) and BACKDROP (0/1) after the
-// #version line: llvmpipe pays for every uniform-controlled branch, so features are
+// The renderer defines LAMP_COUNT (0..8), VIGNETTING (0/1), BACKDROP (0/1) and
+// LINEAR_OUTPUT (0/1: unclamped u_gain L into a float target, exposed on the CPU) and
+// SHADOWS (0/1: each lamp's light passes its shadow map, a depth texture array layer
+// rendered from the lamp) after the #version line: llvmpipe pays for every uniform-controlled branch, so features are
 // compiled in or out.
 
 in vec3 v_position_W;
@@ -37,6 +39,11 @@ uniform vec3 u_lamp_axis_W[LAMP_COUNT];
 uniform float u_lamp_cos_outer[LAMP_COUNT];
 uniform float u_lamp_cos_inner[LAMP_COUNT];
 uniform float u_lamp_intensity[LAMP_COUNT];
+#endif
+#if SHADOWS
+uniform mat4 u_lamp_clip_from_world[LAMP_COUNT];
+uniform float u_lamp_shadow_offset[LAMP_COUNT];  // normal offset per metre from the lamp
+uniform sampler2DArrayShadow u_shadow_map;
 #endif
 
 layout(location = 0) out vec4 o_color;
@@ -72,6 +79,17 @@ float LampCone(int i, vec3 from_lamp_unit) {
   return smoothstep(u_lamp_cos_outer[i], u_lamp_cos_inner[i], cos_angle);
 }
 
+#if SHADOWS
+// 1 where lamp i sees p_W (2 x 2 filtered), 0 in its shadow; 1 outside its map.
+float LampLit(int i, vec3 p_W) {
+  vec4 q = u_lamp_clip_from_world[i] * vec4(p_W, 1.0);
+  if (q.w <= 0.0) return 1.0;
+  vec3 s = q.xyz / q.w * 0.5 + 0.5;
+  if (any(lessThan(s, vec3(0.0))) || any(greaterThan(s, vec3(1.0)))) return 1.0;
+  return texture(u_shadow_map, vec4(s.xy, float(i), s.z));
+}
+#endif
+
 // Single scattering of the lamps' light along the line of sight over [0, d] metres.
 // Midpoint rule in s = sqrt(t / d): samples crowd near the camera, where lamps mounted
 // beside it put most of the in-scattered light.
@@ -93,6 +111,14 @@ vec3 LampVeil(vec3 dir_W, float d) {
 }
 #endif
 
+vec4 Exposed(vec3 radiance) {
+#if LINEAR_OUTPUT
+  return vec4(u_gain * radiance, 1.0);
+#else
+  return vec4(clamp(u_gain * radiance, 0.0, 1.0), 1.0);
+#endif
+}
+
 vec3 Vignette(vec3 radiance, vec3 dir_W) {
 #if VIGNETTING
   float cos_off = dot(dir_W, u_axis_W);
@@ -110,7 +136,7 @@ void main() {
 #if LAMP_COUNT > 0
   radiance += LampVeil(dir_W, u_far_m);
 #endif
-  o_color = vec4(clamp(u_gain * Vignette(radiance, dir_W), 0.0, 1.0), 1.0);
+  o_color = Exposed(Vignette(radiance, dir_W));
   o_depth_m = 0.0;
   o_object_id = 65535u;
 #else
@@ -136,6 +162,9 @@ void main() {
     float r = sqrt(r2);
     vec3 l = to_point / r;
     float cosine = max(0.0, -dot(n, l));
+#if SHADOWS
+    if (cosine > 0.0) cosine *= LampLit(i, v_position_W + n * (u_lamp_shadow_offset[i] * r));
+#endif
     e += (u_lamp_intensity[i] * LampCone(i, l) * cosine / r2) * exp(-u_c * r);
   }
 #endif
@@ -143,7 +172,7 @@ void main() {
 #if LAMP_COUNT > 0
   radiance += LampVeil(-view_W, d);
 #endif
-  o_color = vec4(clamp(u_gain * Vignette(radiance, -view_W), 0.0, 1.0), 1.0);
+  o_color = Exposed(Vignette(radiance, -view_W));
   o_depth_m = v_depth_m;
   o_object_id = u_object_id;
 #endif

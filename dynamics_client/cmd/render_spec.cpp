@@ -80,6 +80,8 @@ v1::CameraSpec ResolveCameraSpec(const std::string& spec_path) {
     v1::CameraSpec from_file;
     LoadMessageFile(spec_path, &from_file);
     if (from_file.lamps_size() > 0) defaults.clear_lamps();
+    // A file that sets the linear gain and no exposure model asks for the linear model.
+    if (from_file.noise().gain() != 0.0 && !from_file.has_exposure()) defaults.clear_exposure();
   }
   return MergedOver(defaults, spec_path);
 }

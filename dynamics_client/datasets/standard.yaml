@@ -102,4 +102,6 @@ sensors:
         - {position_body_m: {x: 0.6, y: -0.3, z: 0.1}, direction_body: {x: 0, y: 0, z: 1}, cone_half_angle_rad: 0.7, intensity: 60}
         - {position_body_m: {x: 0.6, y: 0.3, z: 0.1}, direction_body: {x: 0, y: 0, z: 1}, cone_half_angle_rad: 0.7, intensity: 60}
       noise: {gaussian_stddev_dn: 2.0, vignetting: true}
+      exposure: {mode: EXPOSURE_MODE_AUTO}
+      lamp_shadows: true
       encoding: IMAGE_ENCODING_PNG

@@ -134,6 +134,11 @@ v1::CameraSpec DefaultCameraSpec() {
     lamp->set_cone_half_angle_rad(0.6);
     lamp->set_intensity(20.0);
   }
+  // The physical exposure model with auto-exposure (issue 23): frames neither black nor
+  // clipped from 1 to 8 m. A spec file giving noise.gain and no exposure turns it off
+  // (ResolveCameraSpec), as before. Lamp shadows on.
+  spec.mutable_exposure()->set_mode(v1::EXPOSURE_MODE_AUTO);
+  spec.set_lamp_shadows(true);
   spec.set_encoding(v1::IMAGE_ENCODING_PNG);
   return spec;
 }

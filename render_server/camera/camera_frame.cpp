@@ -3,6 +3,8 @@
 #include <bit>
 #include <chrono>
 #include <cstring>
+#include <optional>
+#include <span>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
@@ -49,16 +51,29 @@ void RenderCameraFrame(CameraContextPool& pool, const Scene& scene, const RigidT
   const auto t0 = std::chrono::steady_clock::now();
   CameraFrameBuffers& r = scratch->rendered;
   const int w = k.width_px, h = k.height_px;
-  cv::Mat rgba(r.height_px, r.width_px, CV_8UC4, r.rgba.data());
   scratch->rgb.create(h, w, CV_8UC3);
-  if (distorted) {
+  if (!scratch->rgb.isContinuous()) throw std::runtime_error("camera: image is not continuous");
+  std::optional<ExposureSettings> exposure;
+  ExposureStats exposure_stats;
+  if (params.exposure.enabled) {
+    cv::Mat linear(r.height_px, r.width_px, CV_32FC3, r.linear_rgb.data());
+    if (distorted) {
+      cv::remap(linear, scratch->linear, scratch->plan->map_x, scratch->plan->map_y,
+                cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+      linear = scratch->linear;
+    }
+    const std::span<const float> values(linear.ptr<float>(), linear.total() * 3);
+    exposure = MeterExposure(values, params.exposure);
+    exposure_stats = ExposeFrame(values, params.exposure, *exposure, seed,
+                                 std::span<uint8_t>(scratch->rgb.data, scratch->rgb.total() * 3),
+                                 &scratch->exposure);
+  } else if (cv::Mat rgba(r.height_px, r.width_px, CV_8UC4, r.rgba.data()); distorted) {
     cv::cvtColor(rgba, scratch->distorted, cv::COLOR_RGBA2RGB);
     cv::remap(scratch->distorted, scratch->rgb, scratch->plan->map_x, scratch->plan->map_y,
               cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   } else {
     cv::cvtColor(rgba, scratch->rgb, cv::COLOR_RGBA2RGB);
   }
-  if (!scratch->rgb.isContinuous()) throw std::runtime_error("camera: image is not continuous");
   ApplySensorNoise(std::span<uint8_t>(scratch->rgb.data, scratch->rgb.total() * 3), 3,
                    params.noise_stddev_dn, params.salt_pepper_fraction, seed);
 
@@ -67,6 +82,14 @@ void RenderCameraFrame(CameraContextPool& pool, const Scene& scene, const RigidT
   result->set_width_px(static_cast<uint32_t>(w));
   result->set_height_px(static_cast<uint32_t>(h));
   ToProto(X_WC, result->mutable_camera_pose_ned());
+  if (exposure) {
+    v1::CameraExposureResult* e = result->mutable_exposure();
+    e->set_exposure_time_s(exposure->exposure_time_s);
+    e->set_gain(exposure->gain);
+    e->set_f_number(params.exposure.f_number);
+    e->set_clipped_fraction(exposure_stats.clipped_fraction);
+    e->set_mean(exposure_stats.mean);
+  }
   if (params.want_depth) {
     cv::Mat depth(r.height_px, r.width_px, CV_32F, r.depth_m.data());
     if (distorted) {

@@ -34,6 +34,27 @@ CameraParams MakeCameraParams(const v1::CameraSpec& spec) {
   p.salt_pepper_fraction = spec.noise().salt_pepper_fraction();
   p.vignetting = spec.noise().vignetting();
   p.texture_contrast = spec.has_texture_contrast() ? spec.texture_contrast() : 0.3;
+  if (spec.has_exposure()) {
+    const v1::CameraExposure& e = spec.exposure();
+    ExposureParams& x = p.exposure;
+    const auto or_default = [](double value, double fallback) { return value == 0.0 ? fallback : value; };
+    x.enabled = true;
+    x.automatic = e.mode() != v1::EXPOSURE_MODE_MANUAL;
+    x.exposure_time_s = e.exposure_time_s();
+    x.f_number = or_default(e.f_number(), x.f_number);
+    x.gain = or_default(e.gain(), x.gain);
+    x.full_well_e = or_default(e.full_well_e(), x.full_well_e);
+    x.read_noise_e = e.has_read_noise_e() ? e.read_noise_e() : x.read_noise_e;
+    x.gamma = or_default(e.gamma(), x.gamma);
+    x.responsivity_e = or_default(e.responsivity_e(), x.responsivity_e);
+    x.target_mean = or_default(e.target_mean(), x.target_mean);
+    x.max_exposure_time_s = or_default(e.max_exposure_time_s(), x.max_exposure_time_s);
+    x.min_exposure_time_s = or_default(e.min_exposure_time_s(), x.min_exposure_time_s);
+    x.max_gain = or_default(e.max_gain(), x.max_gain);
+    x.clip_fraction = or_default(e.clip_fraction(), x.clip_fraction);
+  }
+  p.lamp_shadows = spec.lamp_shadows();
+  p.shadow_map_px = spec.shadow_map_px() == 0 ? 1024 : static_cast<int>(spec.shadow_map_px());
   p.full_detail = spec.full_detail();
   p.encoding = spec.encoding() == v1::IMAGE_ENCODING_UNSPECIFIED ? v1::IMAGE_ENCODING_PNG
                                                                  : spec.encoding();

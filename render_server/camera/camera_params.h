@@ -29,6 +29,24 @@ struct DistortionCoefficients {
   bool IsZero() const { return k1 == 0 && k2 == 0 && p1 == 0 && p2 == 0 && k3 == 0; }
 };
 
+// CameraSpec.exposure with its defaults filled in (see camera.proto).
+struct ExposureParams {
+  bool enabled = false;  // false: the linear DN = 255 gain pi L of CameraNoise.gain
+  bool automatic = true;
+  double exposure_time_s = 0.005;
+  double f_number = 2.8;
+  double gain = 1.0;
+  double full_well_e = 10000.0;
+  double read_noise_e = 3.0;
+  double gamma = 2.2;
+  double responsivity_e = 2e7;
+  double target_mean = 0.4;
+  double max_exposure_time_s = 0.02;
+  double min_exposure_time_s = 1e-5;
+  double max_gain = 64.0;
+  double clip_fraction = 0.003;
+};
+
 struct CameraParams {
   RigidTransform X_BC = RigidTransform::Identity();
   CameraIntrinsics intrinsics;
@@ -43,6 +61,9 @@ struct CameraParams {
   double salt_pepper_fraction = 0.0;
   bool vignetting = false;
   double texture_contrast = 0.3;
+  ExposureParams exposure;
+  bool lamp_shadows = false;
+  int shadow_map_px = 1024;
   bool full_detail = false;
   v1::ImageEncoding encoding = v1::IMAGE_ENCODING_PNG;
   int jpeg_quality = 90;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "proto/units.h"
 #include "render_server/camera/camera_projection.h"
 #include "render_server/camera/jerlov_water.h"
 
@@ -14,6 +15,9 @@ namespace bathyray {
 namespace {
 
 constexpr size_t kMaxScenesPerContext = 4;
+// Lamp shadow maps: the widest half-angle a map covers, and its near plane.
+constexpr double kMaxShadowHalfAngleRad = 80.0 * kDegToRad;
+constexpr double kShadowNearM = 0.05;
 
 double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -79,8 +83,8 @@ CameraRenderer::CameraRenderer(const ShaderSources& shaders) : shaders_(shaders)
     // The variants used without lamps, and one with every feature compiled in, so that
     // an error anywhere in the sources shows at start-up.
     for (const bool backdrop : {false, true}) {
-      Water(0, false, backdrop);
-      Water(1, true, backdrop);
+      Water(0, false, backdrop, false, false);
+      Water(1, true, backdrop, true, true);
     }
   } catch (...) {
     context_.Release();
@@ -89,6 +93,7 @@ CameraRenderer::CameraRenderer(const ShaderSources& shaders) : shaders_(shaders)
   bare_clip_from_world_ = Uniform(bare_program_, "u_clip_from_world");
   glGenVertexArrays(1, &empty_vao_);
   glGenFramebuffers(1, &fbo_);
+  glGenFramebuffers(1, &shadow_fbo_);
   glDisable(GL_CULL_FACE);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
@@ -97,14 +102,19 @@ CameraRenderer::CameraRenderer(const ShaderSources& shaders) : shaders_(shaders)
   context_.Release();
 }
 
-CameraRenderer::WaterProgram& CameraRenderer::Water(int lamps, bool vignetting, bool backdrop) {
-  const int key = lamps * 4 + (vignetting ? 2 : 0) + (backdrop ? 1 : 0);
+CameraRenderer::WaterProgram& CameraRenderer::Water(int lamps, bool vignetting, bool backdrop,
+                                                    bool linear, bool shadows) {
+  shadows = shadows && lamps > 0 && !backdrop;
+  const int key = lamps * 16 + (shadows ? 8 : 0) + (linear ? 4 : 0) + (vignetting ? 2 : 0) +
+                  (backdrop ? 1 : 0);
   for (WaterProgram& p : water_programs_) {
     if (p.key == key) return p;
   }
   const std::string defines = "#define LAMP_COUNT " + std::to_string(lamps) +
                               "\n#define VIGNETTING " + (vignetting ? "1" : "0") +
-                              "\n#define BACKDROP " + (backdrop ? "1" : "0") + "\n";
+                              "\n#define BACKDROP " + (backdrop ? "1" : "0") +
+                              "\n#define LINEAR_OUTPUT " + (linear ? "1" : "0") +
+                              "\n#define SHADOWS " + (shadows ? "1" : "0") + "\n";
   const GLuint w = BuildProgram(shaders_.water_vert, shaders_.water_frag, defines);
   WaterProgram p{key,
                  w,
@@ -128,7 +138,10 @@ CameraRenderer::WaterProgram& CameraRenderer::Water(int lamps, bool vignetting, 
                  Uniform(w, "u_lamp_axis_W"),
                  Uniform(w, "u_lamp_cos_outer"),
                  Uniform(w, "u_lamp_cos_inner"),
-                 Uniform(w, "u_lamp_intensity")};
+                 Uniform(w, "u_lamp_intensity"),
+                 Uniform(w, "u_lamp_clip_from_world"),
+                 Uniform(w, "u_lamp_shadow_offset"),
+                 Uniform(w, "u_shadow_map")};
   water_programs_.push_back(p);
   return water_programs_.back();
 }
@@ -144,6 +157,8 @@ CameraRenderer::~CameraRenderer() {
     const GLuint rbs[] = {color_rb_, depth_rb_, mask_rb_, z_rb_};
     glDeleteRenderbuffers(4, rbs);
     glDeleteFramebuffers(1, &fbo_);
+    glDeleteFramebuffers(1, &shadow_fbo_);
+    glDeleteTextures(1, &shadow_tex_);
     glDeleteVertexArrays(1, &empty_vao_);
     for (const WaterProgram& p : water_programs_) glDeleteProgram(p.program);
     glDeleteProgram(bare_program_);
@@ -204,8 +219,8 @@ CameraRenderer::GpuScene& CameraRenderer::Upload(
   return scenes_.back();
 }
 
-void CameraRenderer::EnsureTargets(int width_px, int height_px) {
-  if (width_px == target_width_ && height_px == target_height_) return;
+void CameraRenderer::EnsureTargets(int width_px, int height_px, bool linear) {
+  if (width_px == target_width_ && height_px == target_height_ && linear == target_linear_) return;
   const GLuint old[] = {color_rb_, depth_rb_, mask_rb_, z_rb_};
   glDeleteRenderbuffers(4, old);
   GLuint rbs[4];
@@ -214,7 +229,7 @@ void CameraRenderer::EnsureTargets(int width_px, int height_px) {
   depth_rb_ = rbs[1];
   mask_rb_ = rbs[2];
   z_rb_ = rbs[3];
-  const GLenum formats[4] = {GL_RGBA8, GL_R32F, GL_R16UI, GL_DEPTH_COMPONENT32F};
+  const GLenum formats[4] = {linear ? GLenum{GL_RGBA32F} : GLenum{GL_RGBA8}, GL_R32F, GL_R16UI, GL_DEPTH_COMPONENT32F};
   for (int i = 0; i < 4; ++i) {
     glBindRenderbuffer(GL_RENDERBUFFER, rbs[i]);
     glRenderbufferStorage(GL_RENDERBUFFER, formats[i], width_px, height_px);
@@ -233,6 +248,64 @@ void CameraRenderer::EnsureTargets(int width_px, int height_px) {
   CheckGl("render targets");
   target_width_ = width_px;
   target_height_ = height_px;
+  target_linear_ = linear;
+}
+
+void CameraRenderer::EnsureShadowMaps(int side_px, int layers) {
+  if (side_px == shadow_px_ && layers <= shadow_layers_) return;
+  glDeleteTextures(1, &shadow_tex_);
+  glGenTextures(1, &shadow_tex_);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, shadow_tex_);
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_DEPTH_COMPONENT32F, side_px, side_px, layers, 0,
+               GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+  // Hardware 2 x 2 percentage-closer filtering.
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  CheckGl("shadow maps");
+  shadow_px_ = side_px;
+  shadow_layers_ = layers;
+}
+
+template <typename PerMesh>
+void CameraRenderer::DrawTiles(const TiledGeometry& geometry,
+                               const std::array<Eigen::Vector4d, 6>& planes,
+                               const Eigen::Vector3d& p_eye, double focal_px, bool cull,
+                               bool full_detail, CameraDrawStats* stats, PerMesh&& per_mesh) {
+  for (const MeshTiles& mesh : geometry.meshes) {
+    counts_.clear();
+    offsets_.clear();
+    for (const GeometryTile& tile : mesh.tiles) {
+      ++stats->tiles_total;
+      int level = 0;
+      if (cull) {
+        if (BoxOutside(planes, tile.bounds_W)) continue;
+        if (!full_detail) {
+          const double distance = tile.bounds_W.cast<double>().exteriorDistance(p_eye);
+          for (int l = kLodLevels - 1; l > 0; --l) {
+            if (focal_px * mesh.lod_cell_m[l] <= kLodMaxCellPixels * distance) {
+              level = l;
+              break;
+            }
+          }
+        }
+      }
+      const uint32_t count = tile.index_count[level];
+      if (count == 0) continue;
+      ++stats->tiles_drawn;
+      stats->triangles_drawn += count / 3;
+      counts_.push_back(static_cast<GLsizei>(count));
+      offsets_.push_back(reinterpret_cast<const void*>(
+          static_cast<uintptr_t>(tile.first_index[level]) * sizeof(uint32_t)));
+    }
+    if (counts_.empty()) continue;
+    per_mesh(mesh);
+    glMultiDrawElements(GL_TRIANGLES, counts_.data(), GL_UNSIGNED_INT, offsets_.data(),
+                        static_cast<GLsizei>(counts_.size()));
+  }
 }
 
 void CameraRenderer::Render(const std::shared_ptr<const TiledGeometry>& geometry,
@@ -241,9 +314,63 @@ void CameraRenderer::Render(const std::shared_ptr<const TiledGeometry>& geometry
                             CameraFrameBuffers* out, CameraDrawStats* stats) {
   const auto t0 = std::chrono::steady_clock::now();
   const int w = k.width_px, h = k.height_px;
-  EnsureTargets(w, h);
-  GpuScene& scene = Upload(geometry);
   const bool water = options.shading == CameraShading::kWater;
+  const bool linear = water && params.exposure.enabled;
+  EnsureTargets(w, h, linear);
+  GpuScene& scene = Upload(geometry);
+
+  const int lamp_count = static_cast<int>(std::min<size_t>(params.lamps.size(), kMaxCameraLamps));
+  const bool shadows = water && params.lamp_shadows && lamp_count > 0;
+  // X_WB = X_WC * X_BC^-1 places the lamps.
+  const RigidTransform X_WB = X_WC * params.X_BC.inverse();
+  float lamp_clip[16 * kMaxCameraLamps], shadow_offset[kMaxCameraLamps];
+  if (shadows) {
+    // Depth seen from each lamp over its cone (up to 80 deg), one texture layer each.
+    const int side = params.shadow_map_px;
+    EnsureShadowMaps(side, lamp_count);
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    glViewport(0, 0, side, side);
+    glUseProgram(bare_program_);
+    glBindVertexArray(scene.vao);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.5f, 4.0f);
+    for (int i = 0; i < lamp_count; ++i) {
+      const CameraLampParams& lamp = params.lamps[static_cast<size_t>(i)];
+      const double half = std::min(lamp.cone_half_angle_rad, kMaxShadowHalfAngleRad);
+      const CameraIntrinsics k_L = IntrinsicsFromHorizontalFov(side, side, 2.0 * half);
+      const Eigen::Vector3d z = (X_WB.linear() * lamp.axis_B).normalized();
+      const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+      const Eigen::Vector3d x = helper.cross(z).normalized();
+      RigidTransform X_WL = RigidTransform::Identity();
+      X_WL.linear().col(0) = x;
+      X_WL.linear().col(1) = z.cross(x);
+      X_WL.linear().col(2) = z;
+      X_WL.translation() = X_WB * lamp.p_BL_B_m;
+      const Eigen::Matrix4d lamp_clip_from_world =
+          ClipFromCamera(k_L, kShadowNearM, params.far_m) * X_WL.inverse().matrix();
+      const Eigen::Matrix4f f = lamp_clip_from_world.cast<float>();
+      std::copy(f.data(), f.data() + 16, lamp_clip + 16 * i);
+      // Normal offset: about 1.5 shadow texels per metre from the lamp.
+      shadow_offset[i] = static_cast<float>(1.5 * 2.0 * std::tan(half) / side);
+      glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, shadow_tex_, 0, i);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        throw std::runtime_error("camera: shadow map framebuffer of " + std::to_string(side) +
+                                 " px is incomplete");
+      }
+      glClear(GL_DEPTH_BUFFER_BIT);
+      SetMatrix(bare_clip_from_world_, lamp_clip_from_world);
+      CameraDrawStats shadow_stats;
+      DrawTiles(*geometry, FrustumPlanes(lamp_clip_from_world), X_WL.translation(), k_L.fx_px,
+                options.cull, params.full_detail, &shadow_stats, [](const MeshTiles&) {});
+    }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glBindVertexArray(0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, shadow_tex_);
+    CheckGl("shadow pass");
+  }
 
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, w, h);
@@ -262,9 +389,9 @@ void CameraRenderer::Render(const std::shared_ptr<const TiledGeometry>& geometry
   WaterProgram* surface = nullptr;
   WaterProgram* backdrop = nullptr;
   if (water) {
-    const int lamps = static_cast<int>(std::min<size_t>(params.lamps.size(), kMaxCameraLamps));
-    surface = &Water(lamps, params.vignetting, false);
-    backdrop = &Water(lamps, params.vignetting, true);
+    const int lamps = lamp_count;
+    surface = &Water(lamps, params.vignetting, false, linear, shadows);
+    backdrop = &Water(lamps, params.vignetting, true, linear, false);
     const WaterOptics optics = JerlovOptics(params.water);
     const Eigen::Vector4d depth_row = X_CW.matrix().row(2).transpose();
     // Pixel ray of (x_ndc, y_ndc): dir_C = A (x, y, 1), see ClipFromCamera.
@@ -274,8 +401,6 @@ void CameraRenderer::Render(const std::shared_ptr<const TiledGeometry>& geometry
     a(1, 1) = 1.0 / clip_from_camera(1, 1);
     a(1, 2) = -clip_from_camera(1, 2) / clip_from_camera(1, 1);
     const Eigen::Matrix3f ray = (X_WC.linear() * a).cast<float>();
-    // X_WB = X_WC * X_BC^-1 places the lamps.
-    const RigidTransform X_WB = X_WC * params.X_BC.inverse();
     float positions[3 * kMaxCameraLamps], axes[3 * kMaxCameraLamps], cos_outer[kMaxCameraLamps],
         cos_inner[kMaxCameraLamps], intensity[kMaxCameraLamps];
     for (int i = 0; i < lamps; ++i) {
@@ -302,7 +427,8 @@ void CameraRenderer::Render(const std::shared_ptr<const TiledGeometry>& geometry
       SetVec3(u.lamp_veil_coef, Eigen::Array3d(optics.scattering_per_m * kLampVeilPhasePerSr));
       SetVec3(u.veil, VeilScattering(optics, params.surface_irradiance, p_WC.z()));
       glUniform1f(u.surface_irradiance, static_cast<float>(params.surface_irradiance));
-      glUniform1f(u.gain, static_cast<float>(params.gain * std::numbers::pi));
+      // Linear output: pi L, exposed on the CPU (sensor_exposure.h).
+      glUniform1f(u.gain, static_cast<float>((linear ? 1.0 : params.gain) * std::numbers::pi));
       glUniform1f(u.far_m, static_cast<float>(params.far_m));
       glUniformMatrix3fv(u.ray, 1, GL_FALSE, ray.data());
       SetVec3(u.axis, Eigen::Vector3d(X_WC.linear().col(2)));
@@ -313,6 +439,11 @@ void CameraRenderer::Render(const std::shared_ptr<const TiledGeometry>& geometry
         glUniform1fv(u.lamp_cos_outer, lamps, cos_outer);
         glUniform1fv(u.lamp_cos_inner, lamps, cos_inner);
         glUniform1fv(u.lamp_intensity, lamps, intensity);
+      }
+      if (shadows && program == surface) {
+        glUniformMatrix4fv(u.lamp_clip_from_world, lamps, GL_FALSE, lamp_clip);
+        glUniform1fv(u.lamp_shadow_offset, lamps, shadow_offset);
+        glUniform1i(u.shadow_map, 0);
       }
     }
     // The surface program stays bound for the meshes.
@@ -325,42 +456,14 @@ void CameraRenderer::Render(const std::shared_ptr<const TiledGeometry>& geometry
   const std::array<Eigen::Vector4d, 6> planes = FrustumPlanes(clip_from_world);
   glBindVertexArray(scene.vao);
   CameraDrawStats local;
-  for (const MeshTiles& mesh : geometry->meshes) {
-    counts_.clear();
-    offsets_.clear();
-    for (const GeometryTile& tile : mesh.tiles) {
-      ++local.tiles_total;
-      int level = 0;
-      if (options.cull) {
-        if (BoxOutside(planes, tile.bounds_W)) continue;
-        if (!params.full_detail) {
-          const double distance = tile.bounds_W.cast<double>().exteriorDistance(p_WC);
-          for (int l = kLodLevels - 1; l > 0; --l) {
-            if (focal_px * mesh.lod_cell_m[l] <= kLodMaxCellPixels * distance) {
-              level = l;
-              break;
-            }
-          }
-        }
-      }
-      const uint32_t count = tile.index_count[level];
-      if (count == 0) continue;
-      ++local.tiles_drawn;
-      local.triangles_drawn += count / 3;
-      counts_.push_back(static_cast<GLsizei>(count));
-      offsets_.push_back(reinterpret_cast<const void*>(
-          static_cast<uintptr_t>(tile.first_index[level]) * sizeof(uint32_t)));
-    }
-    if (counts_.empty()) continue;
-    if (water) {
-      glUniform1ui(surface->object_id, mesh.object_id);
-      glUniform3f(surface->albedo, mesh.albedo.x(), mesh.albedo.y(), mesh.albedo.z());
-      glUniform1f(surface->texture_contrast,
-                  mesh.textured ? static_cast<float>(params.texture_contrast) : 0.0f);
-    }
-    glMultiDrawElements(GL_TRIANGLES, counts_.data(), GL_UNSIGNED_INT, offsets_.data(),
-                        static_cast<GLsizei>(counts_.size()));
-  }
+  DrawTiles(*geometry, planes, p_WC, focal_px, options.cull, params.full_detail, &local,
+            [&](const MeshTiles& mesh) {
+              if (!water) return;
+              glUniform1ui(surface->object_id, mesh.object_id);
+              glUniform3f(surface->albedo, mesh.albedo.x(), mesh.albedo.y(), mesh.albedo.z());
+              glUniform1f(surface->texture_contrast,
+                          mesh.textured ? static_cast<float>(params.texture_contrast) : 0.0f);
+            });
   if (water) {
     // Open water behind everything: a full-screen triangle on the far plane.
     glBindVertexArray(empty_vao_);
@@ -375,9 +478,16 @@ void CameraRenderer::Render(const std::shared_ptr<const TiledGeometry>& geometry
   out->width_px = w;
   out->height_px = h;
   const size_t pixels = static_cast<size_t>(w) * static_cast<size_t>(h);
-  out->rgba.resize(4 * pixels);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, out->rgba.data());
+  if (linear) {
+    out->rgba.clear();
+    out->linear_rgb.resize(3 * pixels);
+    glReadPixels(0, 0, w, h, GL_RGB, GL_FLOAT, out->linear_rgb.data());
+  } else {
+    out->linear_rgb.clear();
+    out->rgba.resize(4 * pixels);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, out->rgba.data());
+  }
   if (water && params.want_depth) {
     out->depth_m.resize(pixels);
     glReadBuffer(GL_COLOR_ATTACHMENT1);

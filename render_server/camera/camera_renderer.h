@@ -8,6 +8,7 @@
 // Throws ShaderError (construction) and std::runtime_error (GL failures).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -32,11 +33,14 @@ struct CameraDrawOptions {
   bool cull = true;
 };
 
-// One rendered frame, rows top-down. rgba is 4 bytes per pixel.
+// One rendered frame, rows top-down. rgba is 4 bytes per pixel; with
+// params.exposure.enabled the water shading fills linear_rgb instead (pi L per channel,
+// unclamped, 3 floats a pixel) and leaves rgba empty.
 struct CameraFrameBuffers {
   int width_px = 0;
   int height_px = 0;
   std::vector<uint8_t> rgba;
+  std::vector<float> linear_rgb;
   std::vector<float> depth_m;    // only when asked for
   std::vector<uint16_t> mask;    // only when asked for
 };
@@ -75,19 +79,27 @@ class CameraRenderer {
     GLuint vao = 0, vbo = 0, ibo = 0;
     uint64_t last_use = 0;
   };
-  // One compiled variant of the water program (lamp count, vignetting, backdrop are
-  // compile-time switches) and its uniform locations.
+  // One compiled variant of the water program (lamp count, vignetting, backdrop, linear
+  // output are compile-time switches) and its uniform locations.
   struct WaterProgram {
     int key = -1;
     GLuint program = 0;
     GLint clip_from_world, depth_row, camera, kd, c, lamp_veil_coef, veil, surface_irradiance,
         gain, albedo, texture_contrast, object_id, far_m, ray, axis, viewport, lamp_position,
-        lamp_axis, lamp_cos_outer, lamp_cos_inner, lamp_intensity;
+        lamp_axis, lamp_cos_outer, lamp_cos_inner, lamp_intensity, lamp_clip_from_world,
+        lamp_shadow_offset, shadow_map;
   };
 
   GpuScene& Upload(const std::shared_ptr<const TiledGeometry>& geometry);
-  void EnsureTargets(int width_px, int height_px);
-  WaterProgram& Water(int lamps, bool vignetting, bool backdrop);
+  void EnsureTargets(int width_px, int height_px, bool linear);
+  WaterProgram& Water(int lamps, bool vignetting, bool backdrop, bool linear, bool shadows);
+  void EnsureShadowMaps(int side_px, int layers);
+  // Submits the tiles of every mesh inside planes, level of detail by distance from
+  // p_eye; per_mesh(mesh) runs before each mesh's draw.
+  template <typename PerMesh>
+  void DrawTiles(const TiledGeometry& geometry, const std::array<Eigen::Vector4d, 6>& planes,
+                 const Eigen::Vector3d& p_eye, double focal_px, bool cull, bool full_detail,
+                 CameraDrawStats* stats, PerMesh&& per_mesh);
 
   OsMesaContext context_;
   ShaderSources shaders_;
@@ -97,6 +109,10 @@ class CameraRenderer {
   GLuint empty_vao_ = 0;
   GLuint fbo_ = 0, color_rb_ = 0, depth_rb_ = 0, mask_rb_ = 0, z_rb_ = 0;
   int target_width_ = 0, target_height_ = 0;
+  bool target_linear_ = false;
+  // Lamp shadow maps: a depth texture array, one layer per lamp.
+  GLuint shadow_fbo_ = 0, shadow_tex_ = 0;
+  int shadow_px_ = 0, shadow_layers_ = 0;
   std::vector<GpuScene> scenes_;
   uint64_t use_counter_ = 0;
   // Per-draw scratch, reused between frames.

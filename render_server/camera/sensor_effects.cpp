@@ -9,7 +9,7 @@
 namespace bathyray {
 namespace {
 
-constexpr int kTableBits = 12;
+constexpr int kTableBits = kNormalTableBits;
 constexpr int kTableSize = 1 << kTableBits;
 
 // Inverse of the standard normal CDF (Acklam's rational approximation, |error| < 1.2e-9
@@ -61,6 +61,8 @@ uint8_t ClampToByte(float v) {
 }
 
 }  // namespace
+
+std::span<const float> StandardNormalTable() { return GaussianTable(); }
 
 void ApplySensorNoise(std::span<uint8_t> rgb, int channels, double gaussian_stddev_dn,
                       double salt_pepper_fraction, uint64_t seed) {

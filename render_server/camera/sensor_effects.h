@@ -15,6 +15,10 @@
 
 namespace bathyray {
 
+// The 4096 quantile midpoints of N(0, 1) the Gaussian draws index (12 bits a draw).
+inline constexpr int kNormalTableBits = 12;
+std::span<const float> StandardNormalTable();
+
 // rgb: interleaved 8-bit channels, modified in place.
 void ApplySensorNoise(std::span<uint8_t> rgb, int channels, double gaussian_stddev_dn,
                       double salt_pepper_fraction, uint64_t seed);

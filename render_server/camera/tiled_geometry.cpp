@@ -43,13 +43,41 @@ std::vector<std::array<uint32_t, 3>> AppendVertices(const TriangleMesh& mesh, bo
     }
   } else {
     CheckedU32(base + 3 * mesh.triangles.size(), "vertices");
-    vertices->reserve(vertices->size() + 18 * mesh.triangles.size());
-    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-      const Eigen::Vector3d g = GeometricNormal(mesh, t);
-      const double len = g.norm();
-      const Eigen::Vector3f n = len > 0 ? Eigen::Vector3f((g / len).cast<float>()) : Eigen::Vector3f(0, 0, -1);
+    const size_t triangles = mesh.triangles.size();
+    // Triangles around each vertex (compressed rows), and each triangle's normal.
+    std::vector<uint32_t> first(mesh.vertices_m.size() + 1, 0), around(3 * triangles);
+    std::vector<Eigen::Vector3d> area_normal(triangles), unit(triangles);
+    for (size_t t = 0; t < triangles; ++t) {
+      area_normal[t] = GeometricNormal(mesh, t);
+      const double len = area_normal[t].norm();
+      unit[t] = len > 0 ? Eigen::Vector3d(area_normal[t] / len) : Eigen::Vector3d(0, 0, -1);
+      for (uint32_t v : mesh.triangles[t]) ++first[v + 1];
+    }
+    for (size_t v = 0; v < mesh.vertices_m.size(); ++v) first[v + 1] += first[v];
+    {
+      std::vector<uint32_t> cursor(first.begin(), first.end() - 1);
+      for (size_t t = 0; t < triangles; ++t) {
+        for (uint32_t v : mesh.triangles[t]) around[cursor[v]++] = static_cast<uint32_t>(t);
+      }
+    }
+    const double cos_crease = std::cos(kObjectCreaseAngleRad);
+    vertices->reserve(vertices->size() + 18 * triangles);
+    for (size_t t = 0; t < triangles; ++t) {
       for (int k = 0; k < 3; ++k) {
-        const Eigen::Vector3f& p = mesh.vertices_m[mesh.triangles[t][k]];
+        const uint32_t v = mesh.triangles[t][k];
+        // Area-weighted normals of the triangles at v within the crease angle of t's.
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        bool curved = false;
+        for (uint32_t i = first[v]; i < first[v + 1]; ++i) {
+          const double cosine = unit[around[i]].dot(unit[t]);
+          if (cosine < cos_crease) continue;
+          sum += area_normal[around[i]];
+          curved = curved || cosine < 1.0 - 1e-9;
+        }
+        // Flat neighbourhoods keep the face normal exactly (the bytes of before).
+        const double len = sum.norm();
+        const Eigen::Vector3f n = (curved && len > 0 ? Eigen::Vector3d(sum / len) : unit[t]).cast<float>();
+        const Eigen::Vector3f& p = mesh.vertices_m[v];
         out[t][k] = static_cast<uint32_t>(vertices->size() / 6);
         vertices->insert(vertices->end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z()});
       }

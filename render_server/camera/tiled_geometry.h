@@ -5,8 +5,11 @@
 // coarser level of detail.
 //
 // Normals: the seabed (object id 0) gets smooth per-vertex normals (area-weighted face
-// normals), objects flat face normals (their vertices are split per face). Normals are
-// not oriented; the shader faces them towards the camera.
+// normals). Objects' vertices are split per face; each corner's normal is the
+// area-weighted mean of the face normals around that vertex within
+// kObjectCreaseAngleRad of its own face (a sphere comes out smooth, a box keeps its
+// edges; a corner with only coplanar neighbours keeps the face normal exactly). Normals
+// are not oriented; the shader faces them towards the camera.
 //
 // Level of detail (seabed only): level L clusters vertices on a world-aligned grid of
 // cell kLodClusterFactor^L times the mesh's mean vertex spacing and keeps, for every
@@ -26,9 +29,13 @@
 
 #include <Eigen/Geometry>
 
+#include "proto/units.h"
 #include "render_server/scene/scene.h"
 
 namespace bathyray {
+
+// Object faces meeting at more than this angle keep a crease (see Normals above).
+inline constexpr double kObjectCreaseAngleRad = 35.0 * kDegToRad;
 
 inline constexpr uint32_t kTileTriangles = 8192;
 inline constexpr int kLodLevels = 3;

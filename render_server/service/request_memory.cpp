@@ -79,9 +79,15 @@ uint64_t RequestMemoryBytes(const v1::CameraRequest& request) {
   const double pixels = static_cast<double>(spec.width_px()) * static_cast<double>(spec.height_px());
   // Result: RGB8 (raw or an encoding no larger), float32 depth, uint16 mask. Scratch: the
   // RGBA8 / float / uint16 read-backs, and the context's render targets (colour, depth,
-  // mask, z: 14 B per pixel), which it keeps for the next frame of that size.
+  // mask, z: 14 B per pixel), which it keeps for the next frame of that size. The
+  // exposure model reads back float RGB instead (+8 B), renders into RGBA32F (+12 B) and
+  // remaps a float copy for distortion (+12 B).
   const double result = pixels * (3.0 + (spec.want_depth() ? 4.0 : 0.0) + (spec.want_mask() ? 2.0 : 0.0));
-  return Served(result, pixels * (4.0 + 4.0 + 2.0 + 14.0));
+  const double exposure = spec.has_exposure() ? 8.0 + 12.0 + 12.0 : 0.0;
+  // Lamp shadows: one float depth layer of shadow_map_px^2 per lamp, kept by the context.
+  const double shadow_px = spec.shadow_map_px() == 0 ? 1024.0 : spec.shadow_map_px();
+  const double shadows = spec.lamp_shadows() ? 4.0 * shadow_px * shadow_px * spec.lamps_size() : 0.0;
+  return Served(result, pixels * (4.0 + 4.0 + 2.0 + 14.0 + exposure) + shadows);
 }
 
 uint64_t RequestMemoryBytes(const v1::RenderRequest& request) {

@@ -1,6 +1,7 @@
 #include "render_server/service/request_validation.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -389,6 +390,50 @@ grpc::Status CheckLamp(const v1::CameraLamp& lamp, const std::string& f) {
   return grpc::Status::OK;
 }
 
+// CameraSpec.exposure: each field in its range, 0 meaning the default where it may.
+grpc::Status CheckExposure(const v1::CameraExposure& e, const std::string& f) {
+  if (!v1::ExposureMode_IsValid(e.mode())) {
+    return Invalid(Describe(Join(f, "mode"), "must be AUTO or MANUAL", e.mode()));
+  }
+  struct Range {
+    const char* name;
+    double value, lo, hi;
+    bool lo_open, zero_ok;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  const bool manual = e.mode() == v1::EXPOSURE_MODE_MANUAL;
+  const Range ranges[] = {
+      {"exposure_time_s", e.exposure_time_s(), 0.0, inf, true, !manual},
+      {"f_number", e.f_number(), 0.0, inf, true, true},
+      {"gain", e.gain(), 1.0, inf, false, true},
+      {"full_well_e", e.full_well_e(), 0.0, inf, true, true},
+      {"read_noise_e", e.read_noise_e(), 0.0, inf, false, true},
+      {"gamma", e.gamma(), 1.0, inf, false, true},
+      {"responsivity_e", e.responsivity_e(), 0.0, inf, true, true},
+      {"target_mean", e.target_mean(), 0.0, 1.0, true, true},
+      {"max_exposure_time_s", e.max_exposure_time_s(), 0.0, inf, true, true},
+      {"min_exposure_time_s", e.min_exposure_time_s(), 0.0, inf, true, true},
+      {"max_gain", e.max_gain(), 1.0, inf, false, true},
+      {"clip_fraction", e.clip_fraction(), 0.0, 0.5, true, true},
+  };
+  for (const Range& r : ranges) {
+    if (r.zero_ok && r.value == 0.0) continue;
+    const bool above = r.lo_open ? r.value > r.lo : r.value >= r.lo;
+    if (!above || !(r.value < r.hi) || !Finite(r.value)) {
+      std::ostringstream os;
+      os << "must be in " << (r.lo_open ? "(" : "[") << r.lo << ", " << r.hi << ")"
+         << (r.zero_ok ? " (0 means the default)" : "");
+      return Invalid(Describe(Join(f, r.name), os.str().c_str(), r.value));
+    }
+  }
+  const double t_min = e.min_exposure_time_s() == 0.0 ? 1e-5 : e.min_exposure_time_s();
+  const double t_max = e.max_exposure_time_s() == 0.0 ? 0.02 : e.max_exposure_time_s();
+  if (!manual && t_min > t_max) {
+    return Invalid(Describe(Join(f, "min_exposure_time_s"), "must be <= max_exposure_time_s", t_min));
+  }
+  return grpc::Status::OK;
+}
+
 }  // namespace
 
 grpc::Status ValidateCameraRequest(const v1::CameraRequest& request, const ServiceLimits& limits,
@@ -491,6 +536,11 @@ grpc::Status ValidateCameraRequest(const v1::CameraRequest& request, const Servi
       !(spec.texture_contrast() >= 0.0 && spec.texture_contrast() < 1.0)) {
     return Invalid(Describe(Join(f, "texture_contrast"), "must be in [0, 1)", spec.texture_contrast()));
   }
+  if (spec.shadow_map_px() != 0 && (spec.shadow_map_px() < 64 || spec.shadow_map_px() > 4096)) {
+    return Invalid(Describe(Join(f, "shadow_map_px"), "must be in [64, 4096] (0 means 1024)",
+                            spec.shadow_map_px()));
+  }
+  if (spec.has_exposure()) return CheckExposure(spec.exposure(), Join(f, "exposure"));
   return grpc::Status::OK;
 }
 
