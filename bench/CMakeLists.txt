@@ -20,7 +20,10 @@ target_compile_definitions(dynamics_bench PRIVATE BATHYRAY_SOURCE_DIR="${PROJECT
 
 add_executable(camera_bench camera_bench.cpp)
 # benchmark: bench_suite.h (the shared terrain) includes its header.
-target_link_libraries(camera_bench PRIVATE bathyray::render_server opencv_core benchmark::benchmark)
+target_link_libraries(camera_bench PRIVATE bathyray::render_server opencv_core opencv_imgcodecs
+  opencv_imgproc benchmark::benchmark)
+# The contact sheet reads the catalogue's meshes from the source tree.
+target_compile_definitions(camera_bench PRIVATE BATHYRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The benchmark suite (scripts/bench.sh): the same workloads and rays in three binaries,
 # bench_suite.h. CGAL stays in its own translation unit.

@@ -9,19 +9,28 @@
 //   threads:  two OSMesa contexts rendering in two threads of this process
 // Medians over BATHYRAY_CAMERA_BENCH_FRAMES frames (default 30) after 3 warm-up frames.
 // Run it under several LP_NUM_THREADS settings (llvmpipe reads it at start-up).
+// BATHYRAY_CAMERA_CONTACT_SHEET=FILE.png writes a contact sheet instead (ContactSheet
+// below; scripts/contact_sheet).
 // BATHYRAY_SHADERS=DIR takes the shaders from DIR; BATHYRAY_CAMERA_BENCH_QUICK=1 runs
 // only 1280 x 960 over 0.5 M triangles.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <thread>
 #include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "proto/frames.h"
 #include "proto/proto_conversions.h"
 #include "bench/bench_suite.h"
 #include "render_server/camera/camera_frame.h"
+#include "render_server/scene/scene_builder.h"
 
 namespace bathyray {
 namespace {
@@ -139,7 +148,122 @@ double TwoThreadFps(CameraContextPool& pool, const Scene& scene, int n, const Ca
   return 2.0 * frames / Seconds(t0, Clock::now());
 }
 
+// The contact sheet's scene: a 40 m square of gently rippled seabed 20 m deep, its four
+// quadrants mud (NW), sand (NE), gravel (SW) and rock (SE) meeting at (20, 20), with the
+// catalogue's 1 m mine sphere 2.2 m east of that point and its 1.2 x 0.8 x 0.8 m crate 2.2 m west.
+std::string ReadSourceFile(const std::string& relative) {
+  std::ifstream in(std::string(BATHYRAY_SOURCE_DIR) + "/" + relative);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) throw std::runtime_error("camera_bench: cannot read " + relative);
+  return text.str();
+}
+
+std::shared_ptr<const Scene> ContactSheetScene() {
+  constexpr int kCells = 161;
+  constexpr double kCell = 0.25;
+  std::ostringstream terrain, materials;
+  for (std::ostringstream* os : {&terrain, &materials}) {
+    *os << "ncols " << kCells << "\nnrows " << kCells << "\nxllcenter 0\nyllcenter 0\ncellsize "
+        << kCell << "\nNODATA_value -9999\n";
+  }
+  for (int r = 0; r < kCells; ++r) {
+    const double north = (kCells - 1 - r) * kCell;
+    for (int c = 0; c < kCells; ++c) {
+      const double east = c * kCell;
+      terrain << (c ? " " : "") << -(20.0 + 0.15 * std::sin(0.4 * north + 0.2 * east));
+      const int code = (north >= 20.0 ? 0 : 2) + (east >= 20.0 ? 1 : 0);
+      materials << (c ? " " : "") << code;
+    }
+    terrain << "\n";
+    materials << "\n";
+  }
+  v1::SceneDescription d;
+  d.set_name("contact sheet");
+  d.mutable_terrain()->mutable_file()->set_name("contact.asc");
+  d.mutable_terrain()->mutable_file()->set_content(terrain.str());
+  d.mutable_terrain()->set_material("sand");
+  v1::MaterialMap* map = d.mutable_terrain()->mutable_material_map();
+  map->mutable_file()->set_name("contact_materials.asc");
+  map->mutable_file()->set_content(materials.str());
+  for (const char* m : {"mud", "sand", "gravel", "rock"}) map->add_materials(m);
+  auto add = [&](uint32_t id, const char* name, const char* file, double n, double e, double scale) {
+    v1::SceneObject* o = d.add_objects();
+    o->set_id(id);
+    o->set_name(name);
+    o->mutable_mesh()->set_name(file);
+    o->mutable_mesh()->set_content(ReadSourceFile(std::string("terrains/objects/") + file));
+    o->set_material("steel");
+    o->set_scale(scale);
+    const double z = 20.0 + 0.15 * std::sin(0.4 * n + 0.2 * e);
+    ToProto(MakeTransform({n, e, z}, Eigen::Quaterniond::Identity()), o->mutable_pose_ned());
+  };
+  add(1, "sphere", "mine_sphere.off", 21.0, 22.2, 1.0);
+  add(2, "box", "box.off", 19.0, 17.8, 1.0);
+  return BuildScene(d);
+}
+
+// Frames of the default camera (DefaultCameraSpec: 70 deg, two lamps 0.3 m either side,
+// auto-exposure, lamp shadows, seabed detail; 192 x 144 here) over altitudes 1 to 8 m
+// (rows) x Jerlov I..3C x {night, day at 20 m} with the lamps on (columns), labelled.
+void ContactSheet(const std::string& path) {
+  const auto scene = ContactSheetScene();
+  CameraContextPool pool(LoadShaderSources(""), 1);
+  constexpr int kW = 192, kH = 144;
+  const double altitudes[] = {1.0, 2.0, 3.0, 4.0, 6.0, 8.0};
+  const char* waters[] = {"I", "IA", "IB", "II", "III", "1C", "3C"};
+  const int cols = 2 * 7, rows = 6;
+  cv::Mat sheet(rows * kH, cols * kW, CV_8UC3, cv::Scalar(0, 0, 0));
+  CameraFrameScratch scratch;
+  v1::CameraResult result;
+  for (int col = 0; col < cols; ++col) {
+    const bool day = col >= 7;
+    v1::CameraSpec spec;
+    Eigen::Matrix3d R_BC;  // looking down body z, image x starboard, image y aft
+    R_BC << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+    ToProto(MakeTransform(Eigen::Vector3d::Zero(), Eigen::Quaterniond(R_BC)), spec.mutable_mount_body());
+    spec.set_width_px(kW);
+    spec.set_height_px(kH);
+    spec.set_horizontal_fov_deg(70.0);
+    spec.set_near_m(0.1);
+    spec.set_far_m(50.0);
+    spec.set_water_type(waters[col % 7]);
+    spec.set_surface_irradiance(day ? 1.0 : 0.0);
+    for (double y : {-0.3, 0.3}) {
+      v1::CameraLamp* lamp = spec.add_lamps();
+      lamp->mutable_position_body_m()->set_y(y);
+      lamp->mutable_direction_body()->set_z(1.0);
+      lamp->set_cone_half_angle_rad(0.6);
+      lamp->set_intensity(20.0);
+    }
+    spec.mutable_exposure()->set_mode(v1::EXPOSURE_MODE_AUTO);
+    spec.set_lamp_shadows(true);
+    spec.set_seabed_detail(true);
+    spec.set_encoding(v1::IMAGE_ENCODING_RAW);
+    const CameraParams params = MakeCameraParams(spec);
+    for (int row = 0; row < rows; ++row) {
+      const double z = 20.0 - altitudes[row];
+      RenderCameraFrame(pool, *scene, MakeTransform({20.0, 20.0, z}, Eigen::Quaterniond::Identity()),
+                        params, 1, 0.0, &scratch, &result);
+      cv::Mat rgb(kH, kW, CV_8UC3, result.mutable_image()->data());
+      cv::Mat tile = sheet(cv::Rect(col * kW, row * kH, kW, kH));
+      cv::cvtColor(rgb, tile, cv::COLOR_RGB2BGR);
+      char label[64];
+      std::snprintf(label, sizeof label, "%s %s %.0fm", waters[col % 7], day ? "day" : "night",
+                    altitudes[row]);
+      cv::putText(tile, label, {4, 14}, cv::FONT_HERSHEY_PLAIN, 0.9, cv::Scalar(255, 255, 255), 1);
+    }
+  }
+  if (!cv::imwrite(path, sheet)) throw std::runtime_error("camera_bench: cannot write " + path);
+  std::printf("camera_bench: wrote %s (%d x %d frames of %d x %d px)\n", path.c_str(), cols, rows,
+              kW, kH);
+}
+
 void Run() {
+  if (const char* sheet = std::getenv("BATHYRAY_CAMERA_CONTACT_SHEET")) {
+    ContactSheet(sheet);
+    return;
+  }
   const char* env = std::getenv("BATHYRAY_CAMERA_BENCH_FRAMES");
   const int frames = env ? std::max(3, std::atoi(env)) : 30;
   const char* lp = std::getenv("LP_NUM_THREADS");

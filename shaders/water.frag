@@ -7,7 +7,8 @@
 // The renderer defines LAMP_COUNT (0..8), VIGNETTING (0/1), BACKDROP (0/1) and
 // LINEAR_OUTPUT (0/1: unclamped u_gain L into a float target, exposed on the CPU) and
 // SHADOWS (0/1: each lamp's light passes its shadow map, a depth texture array layer
-// rendered from the lamp) after the #version line: llvmpipe pays for every uniform-controlled branch, so features are
+// rendered from the lamp) and SEABED_DETAIL (0/1: per-material fine albedo and relief)
+// after the #version line: llvmpipe pays for every uniform-controlled branch, so features are
 // compiled in or out.
 
 in vec3 v_position_W;
@@ -40,6 +41,9 @@ uniform float u_lamp_cos_outer[LAMP_COUNT];
 uniform float u_lamp_cos_inner[LAMP_COUNT];
 uniform float u_lamp_intensity[LAMP_COUNT];
 #endif
+#if SEABED_DETAIL
+uniform int u_material;  // SeabedMaterial: 0 mud, 1 sand, 2 gravel, 3 rock, 4 object
+#endif
 #if SHADOWS
 uniform mat4 u_lamp_clip_from_world[LAMP_COUNT];
 uniform float u_lamp_shadow_offset[LAMP_COUNT];  // normal offset per metre from the lamp
@@ -66,6 +70,71 @@ float ValueNoise(vec2 p) {
   float a = Hash(i), b = Hash(i + vec2(1, 0)), c = Hash(i + vec2(0, 1)), d = Hash(i + vec2(1, 1));
   return mix(mix(a, b, s.x), mix(c, d, s.x), s.y);
 }
+
+#if SEABED_DETAIL
+// Value noise and its gradient with respect to p.
+vec3 ValueNoiseGrad(vec2 p) {
+  vec2 i = floor(p);
+  vec2 f = p - i;
+  vec2 s = f * f * (3.0 - 2.0 * f);
+  vec2 ds = 6.0 * f * (1.0 - f);
+  float a = Hash(i), b = Hash(i + vec2(1, 0)), c = Hash(i + vec2(0, 1)), d = Hash(i + vec2(1, 1));
+  float k = a - b - c + d;
+  return vec3(a + (b - a) * s.x + (c - a) * s.y + k * s.x * s.y,
+              ds * vec2(b - a + k * s.y, c - a + k * s.x));
+}
+
+// Level of detail: an octave of wavelength_m counts fully over 4 pixels or more and
+// fades out by 1 pixel (footprint_m: metres a pixel on the seabed).
+float Octave(float wavelength_m, float footprint_m) {
+  return smoothstep(1.0, 4.0, wavelength_m / footprint_m);
+}
+
+// One octave: adds its albedo modulation and height gradient (metres per metre).
+void AddOctave(vec2 p, float wavelength_m, float albedo_amp, float height_m, float footprint_m,
+               vec2 offset, inout float albedo, inout vec2 grad) {
+  float w = Octave(wavelength_m, footprint_m);
+  if (w <= 0.0) return;
+  vec3 n = ValueNoiseGrad(p / wavelength_m + offset);
+  albedo += w * albedo_amp * n.x;
+  grad += w * height_m / wavelength_m * n.yz;
+}
+
+// The seabed's detail at p (NED north, east): albedo factor and height gradient.
+void SeabedDetail(vec2 p, float footprint_m, out float albedo, out vec2 grad) {
+  albedo = 1.0;
+  grad = vec2(0.0);
+  if (u_material == 1) {
+    // Sand: ripples of 12 cm wavelength, crests wandering over metres, lighter crests,
+    // grains at 1 and 3 cm.
+    float wander = 1.5 * ValueNoise(p * 0.4 + vec2(5.0, 11.0));
+    vec2 dir = normalize(vec2(0.8, 0.6));
+    float k = 6.2831853 / 0.12;
+    float phase = k * dot(p, dir) + 6.0 * wander;
+    float w = Octave(0.12, footprint_m);
+    albedo += w * 0.10 * sin(phase);
+    grad += w * 0.012 * k * cos(phase) * dir;
+    AddOctave(p, 0.03, 0.18, 0.002, footprint_m, vec2(3.0, 7.0), albedo, grad);
+    AddOctave(p, 0.01, 0.22, 0.001, footprint_m, vec2(1.0, 2.0), albedo, grad);
+  } else if (u_material == 2) {
+    // Gravel: pebbles of 2-6 cm, light and dark.
+    AddOctave(p, 0.06, 0.35, 0.015, footprint_m, vec2(4.0, 1.0), albedo, grad);
+    AddOctave(p, 0.02, 0.30, 0.006, footprint_m, vec2(9.0, 3.0), albedo, grad);
+    AddOctave(p, 0.008, 0.15, 0.002, footprint_m, vec2(2.0, 8.0), albedo, grad);
+  } else if (u_material == 3) {
+    // Rock: slabs and knobs from metres to centimetres.
+    AddOctave(p, 0.8, 0.25, 0.12, footprint_m, vec2(6.0, 2.0), albedo, grad);
+    AddOctave(p, 0.25, 0.20, 0.04, footprint_m, vec2(1.0, 9.0), albedo, grad);
+    AddOctave(p, 0.06, 0.15, 0.008, footprint_m, vec2(7.0, 5.0), albedo, grad);
+    AddOctave(p, 0.015, 0.10, 0.002, footprint_m, vec2(3.0, 3.0), albedo, grad);
+  } else if (u_material == 0) {
+    // Mud: soft blotches, burrows and a faint fine speckle.
+    AddOctave(p, 0.5, 0.12, 0.01, footprint_m, vec2(2.0, 6.0), albedo, grad);
+    AddOctave(p, 0.08, 0.10, 0.004, footprint_m, vec2(8.0, 4.0), albedo, grad);
+    AddOctave(p, 0.02, 0.06, 0.0005, footprint_m, vec2(5.0, 9.0), albedo, grad);
+  }
+}
+#endif
 
 // The sun's in-scatter over d metres along dir_W, the light field falling with depth.
 vec3 SunVeil(vec3 dir_W, float d) {
@@ -151,6 +220,19 @@ void main() {
     vec2 p = v_position_W.xy;
     float tex = 0.6 * ValueNoise(p * 4.0) + 0.4 * ValueNoise(p * 0.77 + vec2(17.0, 3.0));
     albedo *= 1.0 + u_texture_contrast * tex;
+#if SEABED_DETAIL
+    // Nominal strength at the default texture_contrast 0.3; metres a pixel from the
+    // screen-space derivatives of the world position.
+    float strength = u_texture_contrast / 0.3;
+    vec2 footprint = fwidth(p);
+    float detail_albedo;
+    vec2 grad;
+    SeabedDetail(p, max(footprint.x, footprint.y), detail_albedo, grad);
+    albedo *= max(1.0 + strength * (detail_albedo - 1.0), 0.05);
+    // Height up is -z (NED): the relief tilts the normal by -grad (scaled by the
+    // normal's vertical part on slopes).
+    n = normalize(n + n.z * strength * vec3(grad, 0.0));
+#endif
   }
 
   // Diffuse downwelling light from above (NED up is -z).

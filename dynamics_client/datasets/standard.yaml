@@ -104,4 +104,5 @@ sensors:
       noise: {gaussian_stddev_dn: 2.0, vignetting: true}
       exposure: {mode: EXPOSURE_MODE_AUTO}
       lamp_shadows: true
+      seabed_detail: true
       encoding: IMAGE_ENCODING_PNG

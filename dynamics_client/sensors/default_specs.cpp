@@ -136,9 +136,10 @@ v1::CameraSpec DefaultCameraSpec() {
   }
   // The physical exposure model with auto-exposure (issue 23): frames neither black nor
   // clipped from 1 to 8 m. A spec file giving noise.gain and no exposure turns it off
-  // (ResolveCameraSpec), as before. Lamp shadows on.
+  // (ResolveCameraSpec), as before. Lamp shadows and seabed detail on.
   spec.mutable_exposure()->set_mode(v1::EXPOSURE_MODE_AUTO);
   spec.set_lamp_shadows(true);
+  spec.set_seabed_detail(true);
   spec.set_encoding(v1::IMAGE_ENCODING_PNG);
   return spec;
 }

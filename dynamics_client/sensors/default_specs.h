@@ -43,7 +43,7 @@ v1::ScanningSonarSpec DefaultProfilerSpec();
 // 640 x 480 px, 70 deg horizontal field of view, at the body origin looking straight
 // down (image x to starboard, image y aft); near 0.1 m, far 50 m; Jerlov IB water, sun
 // at the surface irradiance 1; two lamps 0.3 m to port and starboard pointing down,
-// 0.6 rad half-angle, intensity 20, with lamp shadows; auto-exposure (CameraExposure
+// 0.6 rad half-angle, intensity 20, with lamp shadows; seabed detail; auto-exposure (CameraExposure
 // defaults), no added noise; PNG.
 v1::CameraSpec DefaultCameraSpec();
 

@@ -54,6 +54,7 @@ CameraParams MakeCameraParams(const v1::CameraSpec& spec) {
     x.clip_fraction = or_default(e.clip_fraction(), x.clip_fraction);
   }
   p.lamp_shadows = spec.lamp_shadows();
+  p.seabed_detail = spec.seabed_detail();
   p.shadow_map_px = spec.shadow_map_px() == 0 ? 1024 : static_cast<int>(spec.shadow_map_px());
   p.full_detail = spec.full_detail();
   p.encoding = spec.encoding() == v1::IMAGE_ENCODING_UNSPECIFIED ? v1::IMAGE_ENCODING_PNG

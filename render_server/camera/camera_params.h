@@ -63,6 +63,7 @@ struct CameraParams {
   double texture_contrast = 0.3;
   ExposureParams exposure;
   bool lamp_shadows = false;
+  bool seabed_detail = false;
   int shadow_map_px = 1024;
   bool full_detail = false;
   v1::ImageEncoding encoding = v1::IMAGE_ENCODING_PNG;

@@ -83,8 +83,8 @@ CameraRenderer::CameraRenderer(const ShaderSources& shaders) : shaders_(shaders)
     // The variants used without lamps, and one with every feature compiled in, so that
     // an error anywhere in the sources shows at start-up.
     for (const bool backdrop : {false, true}) {
-      Water(0, false, backdrop, false, false);
-      Water(1, true, backdrop, true, true);
+      Water(0, false, backdrop, false, false, false);
+      Water(1, true, backdrop, true, true, true);
     }
   } catch (...) {
     context_.Release();
@@ -103,10 +103,11 @@ CameraRenderer::CameraRenderer(const ShaderSources& shaders) : shaders_(shaders)
 }
 
 CameraRenderer::WaterProgram& CameraRenderer::Water(int lamps, bool vignetting, bool backdrop,
-                                                    bool linear, bool shadows) {
+                                                    bool linear, bool shadows, bool detail) {
   shadows = shadows && lamps > 0 && !backdrop;
-  const int key = lamps * 16 + (shadows ? 8 : 0) + (linear ? 4 : 0) + (vignetting ? 2 : 0) +
-                  (backdrop ? 1 : 0);
+  detail = detail && !backdrop;
+  const int key = lamps * 32 + (detail ? 16 : 0) + (shadows ? 8 : 0) + (linear ? 4 : 0) +
+                  (vignetting ? 2 : 0) + (backdrop ? 1 : 0);
   for (WaterProgram& p : water_programs_) {
     if (p.key == key) return p;
   }
@@ -114,7 +115,8 @@ CameraRenderer::WaterProgram& CameraRenderer::Water(int lamps, bool vignetting, 
                               "\n#define VIGNETTING " + (vignetting ? "1" : "0") +
                               "\n#define BACKDROP " + (backdrop ? "1" : "0") +
                               "\n#define LINEAR_OUTPUT " + (linear ? "1" : "0") +
-                              "\n#define SHADOWS " + (shadows ? "1" : "0") + "\n";
+                              "\n#define SHADOWS " + (shadows ? "1" : "0") +
+                              "\n#define SEABED_DETAIL " + (detail ? "1" : "0") + "\n";
   const GLuint w = BuildProgram(shaders_.water_vert, shaders_.water_frag, defines);
   WaterProgram p{key,
                  w,
@@ -141,7 +143,8 @@ CameraRenderer::WaterProgram& CameraRenderer::Water(int lamps, bool vignetting, 
                  Uniform(w, "u_lamp_intensity"),
                  Uniform(w, "u_lamp_clip_from_world"),
                  Uniform(w, "u_lamp_shadow_offset"),
-                 Uniform(w, "u_shadow_map")};
+                 Uniform(w, "u_shadow_map"),
+                 Uniform(w, "u_material")};
   water_programs_.push_back(p);
   return water_programs_.back();
 }
@@ -390,8 +393,8 @@ void CameraRenderer::Render(const std::shared_ptr<const TiledGeometry>& geometry
   WaterProgram* backdrop = nullptr;
   if (water) {
     const int lamps = lamp_count;
-    surface = &Water(lamps, params.vignetting, false, linear, shadows);
-    backdrop = &Water(lamps, params.vignetting, true, linear, false);
+    surface = &Water(lamps, params.vignetting, false, linear, shadows, params.seabed_detail);
+    backdrop = &Water(lamps, params.vignetting, true, linear, false, false);
     const WaterOptics optics = JerlovOptics(params.water);
     const Eigen::Vector4d depth_row = X_CW.matrix().row(2).transpose();
     // Pixel ray of (x_ndc, y_ndc): dir_C = A (x, y, 1), see ClipFromCamera.
@@ -463,6 +466,7 @@ void CameraRenderer::Render(const std::shared_ptr<const TiledGeometry>& geometry
               glUniform3f(surface->albedo, mesh.albedo.x(), mesh.albedo.y(), mesh.albedo.z());
               glUniform1f(surface->texture_contrast,
                           mesh.textured ? static_cast<float>(params.texture_contrast) : 0.0f);
+              if (params.seabed_detail) glUniform1i(surface->material, mesh.material);
             });
   if (water) {
     // Open water behind everything: a full-screen triangle on the far plane.

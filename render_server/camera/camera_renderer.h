@@ -87,12 +87,13 @@ class CameraRenderer {
     GLint clip_from_world, depth_row, camera, kd, c, lamp_veil_coef, veil, surface_irradiance,
         gain, albedo, texture_contrast, object_id, far_m, ray, axis, viewport, lamp_position,
         lamp_axis, lamp_cos_outer, lamp_cos_inner, lamp_intensity, lamp_clip_from_world,
-        lamp_shadow_offset, shadow_map;
+        lamp_shadow_offset, shadow_map, material;
   };
 
   GpuScene& Upload(const std::shared_ptr<const TiledGeometry>& geometry);
   void EnsureTargets(int width_px, int height_px, bool linear);
-  WaterProgram& Water(int lamps, bool vignetting, bool backdrop, bool linear, bool shadows);
+  WaterProgram& Water(int lamps, bool vignetting, bool backdrop, bool linear, bool shadows,
+                      bool detail);
   void EnsureShadowMaps(int side_px, int layers);
   // Submits the tiles of every mesh inside planes, level of detail by distance from
   // p_eye; per_mesh(mesh) runs before each mesh's draw.

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "proto/seabed_material.h"
 #include "render_server/camera/camera_params.h"
 
 namespace bathyray {
@@ -122,6 +123,7 @@ std::shared_ptr<const TiledGeometry> BuildTiledGeometry(const Scene& scene) {
     tiles.object_id = scene_mesh.object_id;
     tiles.albedo = MaterialAlbedo(scene_mesh.material).cast<float>();
     tiles.textured = seabed;
+    tiles.material = static_cast<int>(ParseSeabedMaterial(scene_mesh.material).value_or(SeabedMaterial::kSand));
 
     const uint32_t vertex_base = CheckedU32(geometry->vertices.size() / 6, "vertices");
     const std::vector<std::array<uint32_t, 3>> tri = AppendVertices(mesh, seabed, &geometry->vertices);

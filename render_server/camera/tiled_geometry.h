@@ -52,6 +52,8 @@ struct MeshTiles {
   uint32_t object_id = 0;
   Eigen::Array3f albedo = Eigen::Array3f::Ones();
   bool textured = false;  // the procedural seabed texture applies (seabed only)
+  // SeabedMaterial of the mesh (seabed_material.h), as int: the detail's kind.
+  int material = 1;
   // Cluster cell of each level, metres (level 0: the mean vertex spacing). Levels a mesh
   // lacks repeat level 0's range.
   std::array<float, kLodLevels> lod_cell_m{};

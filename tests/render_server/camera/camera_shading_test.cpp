@@ -180,3 +180,64 @@ TEST(CameraShadingTest, BoxUnderAnOffAxisLampCastsItsShadowWhereTheGeometryPutsI
 
 }  // namespace
 }  // namespace bathyray
+
+namespace bathyray {
+namespace {
+
+// Green minus its 9 x 9 box mean: the fine detail of a frame.
+std::vector<double> HighPass(const v1::CameraResult& r) {
+  const int w = static_cast<int>(r.width_px()), h = static_cast<int>(r.height_px());
+  std::vector<double> out(static_cast<size_t>(w) * h, 0.0);
+  for (int v = 4; v < h - 4; ++v) {
+    for (int u = 4; u < w - 4; ++u) {
+      double sum = 0;
+      for (int dv = -4; dv <= 4; ++dv) {
+        for (int du = -4; du <= 4; ++du) sum += Green(r, u + du, v + dv);
+      }
+      out[static_cast<size_t>(v) * w + u] = Green(r, u, v) - sum / 81.0;
+    }
+  }
+  return out;
+}
+
+v1::CameraSpec SunLitSpec(bool detail) {
+  v1::CameraSpec spec = SmallCameraSpec(DownLookingR_BC(), 160, 120);
+  spec.set_water_type("I");
+  spec.mutable_noise()->set_gain(3.0);
+  spec.set_seabed_detail(detail);
+  return spec;
+}
+
+TEST(CameraSeabedDetailTest, FineDetailIsThereAndStaysPutInTheWorld) {
+  const auto scene = BuildScene(testing::FlatScene(kSeabedDepth_m));
+  const double altitude = 2.0;
+  const RigidTransform a = MakeTransform({200, 200, kSeabedDepth_m - altitude}, Eigen::Quaterniond::Identity());
+  const v1::CameraSpec spec = SunLitSpec(true);
+  const CameraIntrinsics k = MakeCameraParams(spec).intrinsics;
+  // Moved east by exactly 12 pixels' worth of seabed: image x is east.
+  constexpr int kShift = 12;
+  const RigidTransform b = MakeTransform({200, 200 + kShift * altitude / k.fx_px, kSeabedDepth_m - altitude},
+                                         Eigen::Quaterniond::Identity());
+  const std::vector<double> ha = HighPass(RenderFrame(*scene, a, spec));
+  const std::vector<double> hb = HighPass(RenderFrame(*scene, b, spec));
+  const std::vector<double> flat = HighPass(RenderFrame(*scene, a, SunLitSpec(false)));
+  double ab = 0, aa = 0, bb = 0, ff = 0;
+  for (int v = 10; v < k.height_px - 10; ++v) {
+    for (int u = 10; u < k.width_px - 10 - kShift; ++u) {
+      const double x = ha[static_cast<size_t>(v) * k.width_px + u + kShift];
+      const double y = hb[static_cast<size_t>(v) * k.width_px + u];
+      const double f = flat[static_cast<size_t>(v) * k.width_px + u];
+      ab += x * y;
+      aa += x * x;
+      bb += y * y;
+      ff += f * f;
+    }
+  }
+  // The detail adds fine contrast the two-octave texture lacks...
+  EXPECT_GT(aa, 4.0 * ff);
+  // ...and the same seabed point shows the same detail from the moved camera.
+  EXPECT_GT(ab / std::sqrt(aa * bb), 0.9);
+}
+
+}  // namespace
+}  // namespace bathyray
