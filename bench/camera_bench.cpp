@@ -3,7 +3,8 @@
 //   frames:   640 x 480 and 1280 x 960, an oblique forward view 8 m above the seabed
 //   stages:   render (cull, LOD, draw, finish), read-back, effects, encode (PNG, JPEG q90)
 //   exposure: exposed-* rows use CameraSpec.exposure (float target, auto-exposure, noise);
-//             exp+shadows adds lamp_shadows (one 1024^2 shadow map per lamp)
+//             exp+shadows adds lamp_shadows (one 1024^2 shadow map per lamp), exp+shad+det
+//             seabed_detail too (the default camera's features)
 //   baseline: the bare llvmpipe draw of the same mesh with a trivial shader, culled (same
 //             tiles and LOD as the water path) and with every triangle submitted
 //   threads:  two OSMesa contexts rendering in two threads of this process
@@ -12,7 +13,7 @@
 // BATHYRAY_CAMERA_CONTACT_SHEET=FILE.png writes a contact sheet instead (ContactSheet
 // below; scripts/contact_sheet).
 // BATHYRAY_SHADERS=DIR takes the shaders from DIR; BATHYRAY_CAMERA_BENCH_QUICK=1 runs
-// only 1280 x 960 over 0.5 M triangles.
+// only 1280 x 960 over 0.5 M triangles (=640: only 640 x 480).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,6 +21,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -52,7 +54,7 @@ std::shared_ptr<const Scene> Terrain(int n) {
 }
 
 CameraParams Params(int width, int height, bool lamps, v1::ImageEncoding encoding,
-                    bool exposure = false, bool shadows = false) {
+                    bool exposure = false, bool shadows = false, bool detail = false) {
   v1::CameraSpec spec;
   Eigen::Matrix3d R_BC;  // optical z = body x, x = body y, y = body z
   R_BC << 0, 0, 1, 1, 0, 0, 0, 1, 0;
@@ -66,6 +68,7 @@ CameraParams Params(int width, int height, bool lamps, v1::ImageEncoding encodin
   spec.set_encoding(encoding);
   if (exposure) spec.mutable_exposure()->set_mode(v1::EXPOSURE_MODE_AUTO);
   spec.set_lamp_shadows(shadows);
+  spec.set_seabed_detail(detail);
   if (lamps) {
     for (double y : {-0.4, 0.4}) {
       v1::CameraLamp* lamp = spec.add_lamps();
@@ -283,7 +286,7 @@ void Run() {
     const double mtris = 2.0 * (n - 1) * (n - 1) / 1e6;
     std::printf("-- terrain %.1f M triangles (BVH + tiles built in %.1f s)\n", mtris, build_s);
     for (const auto [w, h] : {std::pair{640, 480}, std::pair{1280, 960}}) {
-      if (quick && w != 1280) continue;
+      if (quick && w != (std::string(quick) == "640" ? 640 : 1280)) continue;
       char label[16], frame[16];
       std::snprintf(label, sizeof label, "%.1fM", mtris);
       std::snprintf(frame, sizeof frame, "%dx%d", w, h);
@@ -297,6 +300,8 @@ void Run() {
           WaterFrames(pool, *scene, n, Params(w, h, true, v1::IMAGE_ENCODING_RAW, true), frames);
       const Row shadowed = WaterFrames(
           pool, *scene, n, Params(w, h, true, v1::IMAGE_ENCODING_RAW, true, true), frames);
+      const Row all_on = WaterFrames(
+          pool, *scene, n, Params(w, h, true, v1::IMAGE_ENCODING_RAW, true, true, true), frames);
       const Row png = WaterFrames(pool, *scene, n, Params(w, h, false, v1::IMAGE_ENCODING_PNG), std::min(frames, 10));
       const Row jpeg = WaterFrames(pool, *scene, n, Params(w, h, false, v1::IMAGE_ENCODING_JPEG), frames);
       const double bare_s = bare.render + bare.readback;
@@ -314,6 +319,7 @@ void Run() {
                                                 exposed_lamps.effects + exposed_lamps.encode);
       print("exp+shadows", shadowed,
             shadowed.render + shadowed.readback + shadowed.effects + shadowed.encode);
+      print("exp+shad+det", all_on, all_on.render + all_on.readback + all_on.effects + all_on.encode);
       print("water-png", png, png.render + png.readback + png.effects + png.encode);
       print("water-jpeg90", jpeg, jpeg.render + jpeg.readback + jpeg.effects + jpeg.encode);
       std::printf("%-8s %-9s %-12s two contexts in two threads: %.1f fps raw (one: %.1f)\n", label,
