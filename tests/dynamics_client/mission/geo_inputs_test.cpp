@@ -167,5 +167,33 @@ TEST(GeoInputsTest, ARunStartsWhereItsLatLonSaysOnAUtmRaster) {
   EXPECT_NEAR(lon, 5.3451, 1e-10);
 }
 
+// The shipped example (README): loads with its lat/lon kept for later, then starts a run
+// where its initial_pose_geo says, its survey corner resolved into NED metres.
+TEST(GeoInputsTest, TheShippedGeoSurveyStartsAtItsLatLon) {
+  RunSetup setup = LoadScenarioRun(kSource + "/dynamics_client/scenarios/remus_geo_survey.yaml");
+  ASSERT_TRUE(HasGeoInputs(setup));
+  const v1::GeoPose start = setup.scenario.initial_pose_geo();
+  setup.scenario.set_duration_s(2.0);
+  auto connection = RenderConnection::Open("");
+  ResolveRunGeoInputs(&setup, *connection);
+  EXPECT_FALSE(HasGeoInputs(setup));
+  // The corner (UTM 686740 E, 4790038 N) lies 60 m south and 61 m west of the raster's
+  // centre (686801 E, 4790099 N), turned by UTM's 1.6 deg grid convergence: within 3 m.
+  const v1::RectangleArea& corner = setup.vehicles[0].mission->survey().rectangle();
+  EXPECT_NEAR(corner.origin_north_m(), -61.0, 3.0);
+  EXPECT_NEAR(corner.origin_east_m(), -61.0, 3.0);
+  const std::string out = ::testing::TempDir() + "geo_survey_run";
+  std::filesystem::remove_all(out);
+  (void)RunMission(setup, *connection, out);
+  std::ifstream in(out + "/trajectory.csv");
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  const size_t lon_comma = first.rfind(',');
+  const size_t lat_comma = first.rfind(',', lon_comma - 1);
+  EXPECT_NEAR(std::stod(first.substr(lat_comma + 1)), start.lat_deg(), 1e-10);
+  EXPECT_NEAR(std::stod(first.substr(lon_comma + 1)), start.lon_deg(), 1e-10);
+}
+
 }  // namespace
 }  // namespace bathyray
