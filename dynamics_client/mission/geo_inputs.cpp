@@ -67,15 +67,12 @@ class GeoResolver {
     m->clear_initial_pose_geo();
   }
 
-  // north_m/east_m of a point given in lat/lon (they must be 0).
-  template <typename Message>
-  void NorthEast(Message* m, double north_m, double east_m, const v1::GeoPoint& geo,
-                 const std::string& field, void (Message::*set_north)(double),
-                 void (Message::*set_east)(double)) const {
-    if (north_m != 0.0 || east_m != 0.0) Fail(field + " and the point's north/east metres exclude each other: give one");
-    const Eigen::Vector3d p = Ned(geo, 0.0, field);
-    (m->*set_north)(p.x());
-    (m->*set_east)(p.y());
+  // p_W of a point given in lat/lon whose north/east metres (ned_names in the message)
+  // must then be 0.
+  Eigen::Vector3d InsteadOfNorthEast(double north_m, double east_m, const char* ned_names,
+                                     const v1::GeoPoint& geo, double depth_m, const std::string& field) const {
+    if (north_m != 0.0 || east_m != 0.0) Fail(field + " and " + ned_names + " exclude each other: give one");
+    return Ned(geo, depth_m, field);
   }
 
   void Mission(const std::string& prefix, v1::MissionSpec* mission) const {
@@ -85,11 +82,9 @@ class GeoResolver {
         v1::Waypoint& w = (*waypoints)[i];
         if (!w.has_position_geo()) continue;
         const std::string field = prefix + "waypoints.waypoints[" + std::to_string(i) + "].position_geo";
-        if (w.north_m() != 0.0 || w.east_m() != 0.0) {
-          Fail(field + " and north_m/east_m exclude each other: give one");
-        }
         const double depth_m = w.vertical_case() == v1::Waypoint::kDepthM ? w.depth_m() : 0.0;
-        const Eigen::Vector3d p = Ned(w.position_geo(), depth_m, field);
+        const Eigen::Vector3d p =
+            InsteadOfNorthEast(w.north_m(), w.east_m(), "north_m/east_m", w.position_geo(), depth_m, field);
         w.set_north_m(p.x());
         w.set_east_m(p.y());
         if (w.vertical_case() == v1::Waypoint::kDepthM) w.set_depth_m(p.z());
@@ -100,9 +95,11 @@ class GeoResolver {
       v1::SurveyMission* survey = mission->mutable_survey();
       if (survey->has_rectangle() && survey->rectangle().has_origin_geo()) {
         v1::RectangleArea* r = survey->mutable_rectangle();
-        NorthEast(r, r->origin_north_m(), r->origin_east_m(), r->origin_geo(),
-                  prefix + "survey.rectangle.origin_geo", &v1::RectangleArea::set_origin_north_m,
-                  &v1::RectangleArea::set_origin_east_m);
+        const Eigen::Vector3d p = InsteadOfNorthEast(r->origin_north_m(), r->origin_east_m(),
+                                                     "the point's north/east metres", r->origin_geo(), 0.0,
+                                                     prefix + "survey.rectangle.origin_geo");
+        r->set_origin_north_m(p.x());
+        r->set_origin_east_m(p.y());
         r->clear_origin_geo();
       }
       if (survey->has_polygon()) {
@@ -115,8 +112,11 @@ class GeoResolver {
     for (int i = 0; i < vertices->size(); ++i) {
       v1::PolygonVertex& v = (*vertices)[i];
       if (!v.has_position_geo()) continue;
-      NorthEast(&v, v.north_m(), v.east_m(), v.position_geo(), field + "[" + std::to_string(i) + "].position_geo",
-                &v1::PolygonVertex::set_north_m, &v1::PolygonVertex::set_east_m);
+      const Eigen::Vector3d p = InsteadOfNorthEast(v.north_m(), v.east_m(), "the point's north/east metres",
+                                                   v.position_geo(), 0.0,
+                                                   field + "[" + std::to_string(i) + "].position_geo");
+      v.set_north_m(p.x());
+      v.set_east_m(p.y());
       v.clear_position_geo();
     }
   }
